@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.22)
+project(passgrad VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "RoboCup 2D team whose midfielders learn pass selection by policy gradient, with an rcssserver-compatible simulator")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every executable lands in build/bin, so scripts need to know one folder only.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(PASSGRAD_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PASSGRAD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(PASSGRAD_SANITIZE "Build with ASan and UBSan" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(Threads REQUIRED)
+
+# Warnings for our own targets only; third-party headers come in as SYSTEM.
+add_library(passgrad_warnings INTERFACE)
+target_compile_options(passgrad_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+  -Woverloaded-virtual -Wconversion -Wno-sign-conversion -Wnull-dereference -Wformat=2
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+
+if(PASSGRAD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Modules, in dependency order (common <- worldmodel <- skills <- agent; server uses common only).
+set(PASSGRAD_MODULES common worldmodel skills learning formations agent server experiment)
+foreach(module IN LISTS PASSGRAD_MODULES)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
+    add_subdirectory(src/${module})
+  endif()
+endforeach()
+
+if(PASSGRAD_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+if(PASSGRAD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

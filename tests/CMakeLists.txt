@@ -1,0 +1,22 @@
+# One test executable per module; each module's folder registers its own tests with ctest.
+set(PASSGRAD_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# passgrad_add_test(NAME SOURCES... LIBS lib...) builds a GoogleTest binary and registers its cases.
+function(passgrad_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main passgrad_warnings)
+  target_compile_definitions(${name} PRIVATE PASSGRAD_TEST_DATA_DIR="${PASSGRAD_TEST_DATA_DIR}"
+                                             PASSGRAD_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+foreach(module IN LISTS PASSGRAD_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
+  add_subdirectory(integration)
+endif()
