@@ -1,0 +1,114 @@
+#pragma once
+// The simulation core of our rcssserver-19-compatible server: connections (as slots, no sockets),
+// client and trainer command execution, the physics step and the automatic referees. server-io drives
+// it: it feeds datagram texts in, calls step() once per cycle and delivers what state() and
+// takeEvents() show. See CONTRACT.md next to this file.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/params/player_param.h"
+#include "common/params/player_type.h"
+#include "common/params/server_param.h"
+#include "server/core/world_state.h"
+
+namespace pg::server {
+
+struct ConnectResult {
+  std::optional<PlayerId> player;  // set on success
+  std::string error;               // exact rcssserver reply, e.g. "(error no_more_team)", on failure
+  PlayMode mode = PlayMode::BeforeKickOff;
+  bool ok() const { return player.has_value(); }
+};
+
+// What one player datagram asked for besides its effect on the world.
+struct CommandResult {
+  std::vector<std::string> replies;  // texts to send back, in order, without the trailing NUL
+  bool done = false;                 // `(done)` seen (synch mode)
+  bool bye = false;                  // `(bye)`: the player was disconnected
+  bool sense_body_requested = false; // `(sense_body)`: send an extra sense_body now
+  std::optional<int> compression;    // `(compression N)`: switch zlib level after the reply
+};
+
+struct TrainerResult {
+  std::vector<std::string> replies;
+  bool done = false;
+  std::optional<bool> eye;  // `(eye on|off)` changed the trainer's visual
+  std::optional<bool> ear;  // `(ear on|off)`
+};
+
+class Referees;  // the rule set, one class per rule (referee/)
+
+class Simulation {
+ public:
+  // `noise=false` switches off every random perturbation (movement, turn, kick, tackle noise and
+  // Bernoulli catch/tackle/foul draws resolve to their expected outcome) for deterministic tests;
+  // the parameters sent to clients are unchanged.
+  Simulation(ServerParam sp, PlayerParam pp, std::uint64_t seed, bool noise = true);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // --- connections (spec 1.2, 1.5) ---
+  ConnectResult connect(std::string_view team, bool goalie, double version);
+  ConnectResult reconnect(std::string_view team, int unum);
+  void disconnect(PlayerId id);  // bye / client gone: disabled and moved off the pitch
+  // Parses a whole init-port datagram ("(init Alpha (version 19) (goalie))" or "(reconnect Alpha 3)")
+  // and connects; errors are the exact rcssserver replies (illegal_teamname, unknown_command, ...).
+  ConnectResult handleInitDatagram(std::string_view datagram);
+  bool allPlayersConnected() const;  // 22 enabled players (auto-mode kick-off wait)
+  int connectedCount() const;
+
+  // --- commands ---
+  CommandResult executePlayerCommands(PlayerId id, std::string_view datagram);
+  TrainerResult executeTrainerCommand(std::string_view datagram);
+
+  // --- game flow ---
+  void startKickOff();  // trainer (start) / monitor (dispstart) / auto mode
+  void step();          // one simulator cycle (spec 4.1)
+  bool isGameOver() const { return state_.game.play_mode == PlayMode::TimeOver; }
+
+  const WorldState& state() const { return state_; }
+  WorldState& mutableState() { return state_; }  // tests and trainer-like set-up only
+  // Everything emitted since the last call (referee texts, says, type changes).
+  SimEvents takeEvents();
+
+  const ServerParam& serverParam() const { return sp_; }
+  const PlayerParam& playerParam() const { return pp_; }  // random_seed = the seed actually used
+  const std::vector<PlayerType>& playerTypes() const { return types_; }
+  const PlayerType& typeOf(PlayerId id) const { return types_[state_.player(id).type]; }
+  bool noise() const { return noise_; }
+
+  // --- used by the command executors and referees (not part of server-io's contract) ---
+  std::mt19937_64& rng() { return rng_; }
+  double uniform(double lo, double hi);    // 0 when noise is off and lo == -hi; lo when lo == hi
+  bool bernoulli(double p);                // with noise off: p >= 0.5
+  void announce(std::string text);         // referee message
+  void changePlayMode(PlayMode mode);      // announces it (except goals)
+  void changePlayerType(PlayerId id, int type);
+  void recoverAll();                       // stamina, effort, recovery, capacity, hear capacity
+  Referees& referees() { return *referees_; }
+  // True for the modes in which kick/tackle have no effect (spec 3.4).
+  bool isDeadBallMode() const;
+
+ private:
+  friend class CommandExecutor;
+  void placeAtBench(PlayerState& p) const;
+  void resetCycleState();
+
+  ServerParam sp_;
+  PlayerParam pp_;
+  std::vector<PlayerType> types_;
+  bool noise_;
+  std::mt19937_64 rng_;
+  WorldState state_;
+  SimEvents events_;
+  std::unique_ptr<Referees> referees_;
+  std::array<bool, 2> team_claimed_{false, false};
+};
+
+}  // namespace pg::server
