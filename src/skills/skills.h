@@ -1,0 +1,72 @@
+#pragma once
+// Player skills: each returns the command(s) to send this cycle, computed from the world model.
+// They never send anything themselves, and never change the model (the agent reports what it sent
+// with WorldModel::recordCommand). All positions are in the team's own frame.
+#include <optional>
+
+#include "skills/kick_planner.h"
+#include "worldmodel/command.h"
+#include "worldmodel/world_model.h"
+
+namespace pg::skills {
+
+// Stamina the dash skills will not go below (just above the effort/recovery decay threshold 2400).
+struct StaminaBudget {
+  double reserve = 2600.0;
+  static StaminaBudget unlimited() { return {0.0}; }
+};
+
+// ---- moving ----
+// Turn moment that turns the body by `angle` at the current speed (inertia compensated, clamped).
+double turnMomentFor(double angle_deg, const Self& self, const ServerParam& sp);
+BodyCommand turnBodyTo(const WorldModel& wm, const Vec2& target);
+// Dash power limited so that stamina stays above the reserve (0 if already below).
+double dashPowerWithinBudget(const Self& self, double wanted, const StaminaBudget& budget);
+// Turn towards `target` if off by more than the tolerated angle, else dash (slower when close).
+// Returns an empty command when already within `tolerance` metres.
+BodyCommand dashTo(const WorldModel& wm, const Vec2& target, double tolerance = 0.5, double max_power = 100.0,
+                   const StaminaBudget& budget = {});
+// (move X Y) before kick-off; X is kept inside our half.
+BodyCommand moveBeforeKickOff(const Vec2& position);
+
+// ---- ball ----
+// Run to the earliest reachable point of the ball's path (kick range counts as reached).
+BodyCommand intercept(const WorldModel& wm, const StaminaBudget& budget = {});
+// First kick of a plan that sends the ball towards `target` with speed `speed` (clamped to ball_speed_max).
+BodyCommand kickTo(const WorldModel& wm, const Vec2& target, double speed, int max_kicks = 3);
+// Ball first speed for a pass over `distance` that arrives with at most `arrival_speed`.
+double passSpeed(double distance, const ServerParam& sp, double arrival_speed = 1.0);
+// Where to play a pass to a (possibly moving) receiver: its position in the cycles the ball needs,
+// moved a little forward (towards +x) when no opponent is near that point.
+Vec2 leadPassTarget(const WorldModel& wm, const Player& receiver);
+BodyCommand passTo(const WorldModel& wm, const Player& receiver);
+BodyCommand passToPoint(const WorldModel& wm, const Vec2& point);
+// Kick the ball a short way ahead towards `toward`, bent away from the nearest opponent; when the
+// ball is not kickable, go after it.
+BodyCommand dribble(const WorldModel& wm, const Vec2& toward, const StaminaBudget& budget = {});
+// Shoot at `target` with the highest speed the kick planner reaches.
+BodyCommand shoot(const WorldModel& wm, const Vec2& target);
+// Best point in the opponent goal mouth: the one farthest from their goalie (or from the nearest opponent).
+Vec2 shootTarget(const WorldModel& wm);
+
+// ---- goalie ----
+// A catch command if the ball is catchable now (goalie, play on, ball in our penalty area and reach).
+std::optional<BodyCommand> goalieCatch(const WorldModel& wm);
+// After a catch: kick the ball out towards `target` at full speed.
+BodyCommand goalieKickOut(const WorldModel& wm, const Vec2& target);
+
+// ---- looking ----
+// Turn on the spot to find the ball when its confidence is low.
+BodyCommand searchBall(const WorldModel& wm);
+struct LookCommands {
+  std::optional<double> turn_neck;
+  std::optional<ViewWidth> change_view;
+};
+// Keep the head on the ball (and the play around it), given the body command of this cycle: the neck
+// angle is chosen relative to the body after that command, within [-90, 90]. Narrow view when the ball
+// is close and seen, wider when it is unsure or far.
+LookCommands lookAtBallAndPlay(const WorldModel& wm, const BodyCommand& body_this_cycle);
+// body + the look commands in one set.
+CommandSet withLook(const WorldModel& wm, const BodyCommand& body);
+
+}  // namespace pg::skills

@@ -1,0 +1,142 @@
+#pragma once
+// The player's belief about the game, built only from its own senses (never fullstate), in the team's
+// OWN frame: we attack towards +x, our goal is at (-52.5, 0). Feed it every parsed message in arrival
+// order and report the commands sent each cycle; query it when the server says (think).
+//
+// Per cycle (synch mode): hear(referee)* -> sense_body -> hear(players)* -> see? -> think.
+// applyBodySense advances everything by one step (self by the reported speed and the commands sent,
+// ball and players by their decay models), applySee then corrects what was seen.
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/geom/side.h"
+#include "common/params/player_param.h"
+#include "common/params/player_type.h"
+#include "common/params/server_param.h"
+#include "common/protocol/play_mode.h"
+#include "worldmodel/command.h"
+#include "worldmodel/intercept.h"
+#include "worldmodel/objects.h"
+#include "worldmodel/sensor_messages.h"
+
+namespace pg {
+
+struct GameTime {
+  int cycle = 0;     // the server's `time`
+  int stoppage = 0;  // consecutive messages with an unchanged time (before kick-off, after a goal ...)
+  bool operator==(const GameTime&) const = default;
+};
+
+// Who gets to the ball first, from one call.
+struct BallRace {
+  int self_cycles = -1;                    // -1 = not within the horizon
+  const Player* fastest_teammate = nullptr;// excluding self
+  int teammate_cycles = -1;
+  const Player* fastest_opponent = nullptr;
+  int opponent_cycles = -1;
+  bool selfFastestOfTeam() const {
+    return self_cycles >= 0 && (teammate_cycles < 0 || self_cycles <= teammate_cycles);
+  }
+  // Our team (self included) reaches it no later than their fastest.
+  bool ourBall() const;
+};
+
+class WorldModel {
+ public:
+  explicit WorldModel(std::string team_name);
+
+  // ---- feeding ----
+  void apply(const SensorMessage& message);  // dispatches; replies and malformed messages are ignored
+  void applyInit(const InitReply& init);
+  void applyServerParam(const ServerParam& sp);
+  void applyPlayerParam(const PlayerParam& pp);
+  void applyPlayerType(const PlayerType& type);
+  void applyChangePlayerType(const ChangePlayerType& change);
+  void applyBodySense(const BodySense& body);
+  void applySee(const VisualObservation& see);
+  void applyHear(const HearMessage& hear);
+  void setGoalie(bool goalie);
+  // The commands sent this cycle (call once per cycle, before or after (done)). Used to predict our own
+  // motion and our own kicks until the next sensors arrive.
+  void recordCommand(const CommandSet& sent);
+
+  // ---- identity and game state ----
+  const std::string& teamName() const { return team_name_; }
+  Side side() const { return self_.side; }
+  int unum() const { return self_.unum; }
+  SideFrame frame() const { return SideFrame(self_.side); }
+  GameTime time() const { return time_; }
+  int cycle() const { return time_.cycle; }
+  PlayMode playMode() const { return play_mode_; }  // as on the wire (l/r suffixes are global sides)
+  bool isPlayOn() const { return play_mode_ == PlayMode::PlayOn; }
+  bool isOurSetPlay() const { return isSetPlayFor(play_mode_, self_.side); }
+  bool isTheirSetPlay() const { return isSetPlayFor(play_mode_, opposite(self_.side)); }
+  // before_kick_off or after a goal: the modes in which (move) works for everyone.
+  bool canMove() const;
+  int ourScore() const { return our_score_; }
+  int theirScore() const { return their_score_; }
+  const ServerParam& serverParam() const { return sp_; }
+  const PlayerParam& playerParam() const { return pp_; }
+  const PlayerType& playerType(int id) const;  // type 0 for unknown ids
+  bool initialised() const { return self_.unum > 0; }
+  // The last teammate say we heard (time, unum, text), for the agent's communication.
+  const std::optional<HearMessage>& lastTeammateMessage() const { return last_teammate_message_; }
+
+  // ---- objects (own frame) ----
+  const Self& self() const { return self_; }
+  const Ball& ball() const { return ball_; }
+  std::span<const Player> players() const { return players_; }  // everyone remembered, any team
+  std::vector<const Player*> teammates() const;
+  std::vector<const Player*> opponents() const;
+  const Player* teammate(int unum) const;
+  const Player* opponent(int unum) const;
+  double ballConfidence() const { return ball_.confidence(time_.cycle); }
+  bool ballKickable() const;   // by our last estimate of the relative ball position
+  bool ballCatchable() const;  // goalie: in the catch area reach, in our penalty area, play on
+  bool inOurPenaltyArea(const Vec2& p) const;
+
+  // ---- predictions ----
+  Vec2 ballPositionIn(int n) const;  // noise-free, from the current estimate
+  Vec2 ballVelocityIn(int n) const;
+  InterceptResult selfIntercept() const;
+  InterceptResult playerIntercept(const Player& p) const;
+  BallRace ballRace() const;
+  // Nearest remembered player of that team to the ball (Unknown = any player); confidence > 0 only.
+  const Player* nearestToBall(TeamRelation team) const;
+  double selfDistanceToBall() const { return (ball_.pos - self_.pos).norm(); }
+
+ private:
+  void advanceSelf();
+  void advanceBall();
+  void advancePlayers();
+  void updateTime(int server_time);
+  void localise(const VisualObservation& see);
+  void updateBallFromSee(const SeenBall& seen, int time);
+  void updatePlayersFromSee(const VisualObservation& see);
+  void applyReferee(const RefereeEvent& event);
+  bool objectsMove() const;  // whether the server moves objects in the current mode
+  InterceptInput interceptInputFor(const Player& p) const;
+
+  std::string team_name_;
+  ServerParam sp_;
+  PlayerParam pp_;
+  std::vector<PlayerType> types_;
+  Self self_;
+  Ball ball_;
+  std::vector<Player> players_;
+  int next_track_id_ = 1;
+  GameTime time_;
+  bool time_seen_ = false;
+  PlayMode play_mode_ = PlayMode::BeforeKickOff;
+  int our_score_ = 0;
+  int their_score_ = 0;
+  std::optional<HearMessage> last_teammate_message_;
+  CommandSet last_sent_;        // commands of the current cycle, consumed by the next sense_body
+  bool last_sent_valid_ = false;
+  int last_sense_time_ = -1;
+  std::optional<BodySense> last_body_;
+};
+
+}  // namespace pg
