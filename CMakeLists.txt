@@ -29,6 +29,12 @@ target_compile_options(passgrad_warnings INTERFACE
   -Woverloaded-virtual -Wconversion -Wno-sign-conversion -Wnull-dereference -Wformat=2
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
+if(PASSGRAD_FUZZ)
+  # Instrument every library for coverage; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(PASSGRAD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
