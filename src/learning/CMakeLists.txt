@@ -1,0 +1,13 @@
+# Pass-selection learning of the midfielders (shared/spec/method.md). Sees the world only through
+# learning/world_view.h; depends on common (geometry, play modes) and nothing else.
+add_library(learning
+  heuristics.cpp
+  boltzmann_policy.cpp
+  possession_tracker.cpp
+  reinforce_learner.cpp
+  weights_store.cpp
+  episode_log.cpp
+  learning_options.cpp
+  pass_learning_agent.cpp
+)
+target_link_libraries(learning PUBLIC common PRIVATE passgrad_warnings)

@@ -1,0 +1,107 @@
+#include "learning/possession_tracker.h"
+
+#include <limits>
+
+namespace pg::learning {
+namespace {
+
+Team teamOf(NearestToBall nearest) { return nearest == NearestToBall::Us ? Team::Us : Team::Them; }
+Team other(Team t) { return t == Team::Us ? Team::Them : Team::Us; }
+
+bool isGoal(PlayMode mode) { return mode == PlayMode::GoalLeft || mode == PlayMode::GoalRight; }
+
+}  // namespace
+
+NearestToBall nearestToBall(const WorldView& view, const std::optional<Vec2>& ball) {
+  if (!ball) return NearestToBall::Unknown;
+  double ours = distance(view.self_position, *ball);
+  for (const SeenPlayer& p : view.teammates) ours = std::min(ours, distance(p.position, *ball));
+  double theirs = std::numeric_limits<double>::infinity();
+  for (const SeenPlayer& p : view.opponents) theirs = std::min(theirs, distance(p.position, *ball));
+  return ours <= theirs ? NearestToBall::Us : NearestToBall::Them;
+}
+
+std::optional<int> PossessionTracker::episodeBegin() const {
+  if (!keeper_) return std::nullopt;
+  return keep_begin_;
+}
+
+std::optional<Episode> PossessionTracker::endOpen(int cycle, EpisodeEnd reason) {
+  if (!keeper_) return std::nullopt;
+  Episode e{*keeper_, keep_begin_, cycle, reason};
+  keeper_.reset();
+  return e;
+}
+
+std::optional<Episode> PossessionTracker::close(int cycle, EpisodeEnd reason) {
+  run_.reset();
+  return endOpen(cycle, reason);
+}
+
+PossessionUpdate PossessionTracker::observe(const PossessionObservation& observation) {
+  PossessionUpdate update = handlePlayMode(observation);
+  PossessionUpdate nearest = handleNearest(observation);
+  if (!update.ended) update.ended = nearest.ended;
+  update.began = nearest.began;
+  return update;
+}
+
+// Referee decisions end an episode in the cycle in which the mode changes (an edge); while a restart
+// given to one team lasts, the other team's runs do not count (see handleNearest). Choice: a goal
+// of either side ends whichever episode is open (the ball is dead and the other side kicks off), as
+// do half time and time over; all three also restart the runs.
+PossessionUpdate PossessionTracker::handlePlayMode(const PossessionObservation& observation) {
+  PossessionUpdate update;
+  const PlayMode mode = observation.play_mode;
+  if (mode == last_mode_) return update;
+  last_mode_ = mode;
+  const int cycle = observation.cycle;
+  if (isGoal(mode) || mode == PlayMode::FirstHalfOver || mode == PlayMode::TimeOver) {
+    const EpisodeEnd reason = isGoal(mode)                      ? EpisodeEnd::Goal
+                              : mode == PlayMode::FirstHalfOver ? EpisodeEnd::HalfTime
+                                                                : EpisodeEnd::TimeOver;
+    update.ended = close(cycle, reason);
+    return update;
+  }
+  for (Team team : {Team::Us, Team::Them}) {
+    const Side opponent_side = team == Team::Us ? opposite(observation.our_side) : observation.our_side;
+    if (!ballAwardedTo(mode, opponent_side)) continue;
+    if (keeper_ == team) update.ended = endOpen(cycle, EpisodeEnd::RefereeAward);
+    if (run_ && run_->team == team) run_.reset();  // the ball is no longer this team's to keep
+  }
+  return update;
+}
+
+// A repeated (or older) cycle is a stoppage: the clock did not move, so it neither counts towards a
+// run nor breaks one. An Unknown nearest player breaks the current run (consecutiveness cannot be
+// vouched for) but leaves an open episode open. The run length is measured in elapsed cycles, so a
+// skipped observation does not shorten it.
+PossessionUpdate PossessionTracker::handleNearest(const PossessionObservation& observation) {
+  PossessionUpdate update;
+  const int cycle = observation.cycle;
+  if (last_cycle_ && cycle <= *last_cycle_) return update;
+  last_cycle_ = cycle;
+  if (observation.nearest == NearestToBall::Unknown) {
+    run_.reset();
+    return update;
+  }
+  const Team team = teamOf(observation.nearest);
+  // Choice: during a restart awarded to the other team the ball is theirs, so this team cannot begin
+  // to keep it, however near its players stand.
+  const Side other_side = team == Team::Us ? opposite(observation.our_side) : observation.our_side;
+  if (ballAwardedTo(observation.play_mode, other_side)) {
+    run_.reset();
+    return update;
+  }
+  if (!run_ || run_->team != team) run_ = Run{team, cycle};
+  // Cycles start..cycle are cycle - start + 1 consecutive cycles; "more than five" means >= 6.
+  if (keeper_ != team && cycle - run_->start >= kKeepCycles) {
+    if (keeper_ == other(team)) update.ended = endOpen(run_->start, EpisodeEnd::OpponentKeeps);
+    keeper_ = team;
+    keep_begin_ = run_->start;
+    update.began = Episode{team, run_->start, run_->start, EpisodeEnd::OpponentKeeps};
+  }
+  return update;
+}
+
+}  // namespace pg::learning
