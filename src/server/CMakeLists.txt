@@ -11,3 +11,12 @@ add_library(server_sensors
 )
 target_include_directories(server_sensors PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(server_sensors PUBLIC common PRIVATE passgrad_warnings)
+
+add_library(server_log
+  log/show_frame.cpp
+  log/log_names.cpp
+  log/rcg_writer.cpp
+  log/rcg_reader.cpp
+  log/rcl_writer.cpp
+)
+target_link_libraries(server_log PUBLIC server_sensors common PRIVATE passgrad_warnings)

@@ -2,6 +2,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt)
   add_subdirectory(core)
 endif()
 
+passgrad_add_test(server_log_test
+  SOURCES rcg_test.cpp
+  LIBS server_log)
+
 passgrad_add_test(server_sensors_test
   SOURCES message_buffer_test.cpp see_samples_test.cpp
   LIBS server_sensors)

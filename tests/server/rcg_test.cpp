@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "common/params/param_io.h"
+#include "server/log/rcg_reader.h"
+#include "server/log/rcg_writer.h"
+#include "server/log/show_frame.h"
+
+namespace pg::server {
+namespace {
+
+const std::string kFixture = std::string(PASSGRAD_TEST_DATA_DIR) + "/rcssserver-19/agent2d-600-cycles.rcg";
+
+TEST(RcgReader, ReadsTheRealServerLog) {
+  std::string error;
+  const auto log = readRcg(kFixture, &error);
+  ASSERT_TRUE(log) << error;
+  EXPECT_EQ(log->version, 6);
+  EXPECT_EQ(log->shows.size(), 649u);
+  EXPECT_EQ(log->player_types.size(), 18u);
+  ASSERT_FALSE(log->teams.empty());
+  const TeamRecord& last = log->teams.back();
+  EXPECT_EQ(last.time, 600);
+  EXPECT_EQ(last.left, "HB_left");
+  EXPECT_EQ(last.right, "HB_right");
+  EXPECT_EQ(last.left_score, 0);
+  EXPECT_EQ(last.right_score, 1);
+  EXPECT_EQ(log->playmodes.front(), (std::pair<int, std::string>{1, "kick_off_l"}));
+  EXPECT_EQ(log->playmodes.back(), (std::pair<int, std::string>{600, "time_over"}));
+  EXPECT_EQ(log->shows.back().time, 600);
+  EXPECT_EQ(log->shows.front().players[0].state, 0x9u);  // goalie, standing
+}
+
+TEST(RcgWriter, EveryShowLineRoundTripsByteForByte) {
+  std::string error;
+  const auto log = readRcg(kFixture, &error, /*keep_show_lines=*/true);
+  ASSERT_TRUE(log) << error;
+  MessageBuffer out;
+  for (std::size_t i = 0; i < log->shows.size(); ++i) {
+    out.clear();
+    formatShow(log->shows[i], 6, out);
+    ASSERT_EQ(out.view(), log->show_lines[i]) << "show #" << i;
+  }
+}
+
+TEST(RcgWriter, HeaderMatchesTheRealServerLayout) {
+  std::string error;
+  const auto log = readRcg(kFixture, &error);
+  ASSERT_TRUE(log) << error;
+  // Re-read the logged parameters and serialise them again: same text, 202 entries.
+  ServerParam sp;
+  PlayerParam pp;
+  sexp::Document doc;
+  ParamDiagnostics diags;
+  ASSERT_FALSE(doc.parse(log->server_param));
+  ASSERT_FALSE(readServerParam(sp, doc.top(), diags));
+  EXPECT_EQ(serializeServerParamForLog(sp), log->server_param);
+  EXPECT_EQ(doc.top().size(), 203u);
+  ASSERT_FALSE(doc.parse(log->player_param));
+  ASSERT_FALSE(readPlayerParam(pp, doc.top(), diags));
+  EXPECT_EQ(serializePlayerParam(pp, 999), log->player_param);
+}
+
+TEST(RcgWriter, WritesAGameAndRenamesItWithTheScore) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pg_rcg_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  ServerParam sp;
+  sp.game_log_dir = dir.string();
+  sp.game_log_dated = false;
+  PlayerParam pp;
+  const std::vector<PlayerType> types(18, PlayerType::fromServerParam(sp));
+  WorldState world;
+  world.game.team_names = {"Alpha", "Beta"};
+  for (int i = 0; i < kMaxPlayers; ++i) world.players[static_cast<std::size_t>(i)].id = PlayerId::fromIndex(i);
+  world.players[0].enabled = world.players[0].connected = true;
+  world.players[0].goalie = true;
+  RcgWriter writer(sp, 0);
+  ASSERT_FALSE(writer.open(pp, types));
+  writer.recordStep(world);  // before_kick_off: not written
+  world.game.play_mode = PlayMode::KickOffLeft;
+  world.game.time = 1;
+  writer.recordStep(world);
+  world.game.play_mode = PlayMode::PlayOn;
+  world.game.time = 2;
+  world.game.score = {2, 1};
+  writer.recordStep(world);
+  const std::string path = writer.finish(world);
+  EXPECT_EQ(path, dir.string() + "/Alpha_2-vs-Beta_1.rcg");
+  std::string error;
+  const auto log = readRcg(path, &error);
+  ASSERT_TRUE(log) << error;
+  EXPECT_EQ(log->shows.size(), 2u);
+  EXPECT_EQ(log->playmodes.size(), 2u);
+  ASSERT_EQ(log->teams.size(), 3u);
+  EXPECT_EQ(log->teams.back().left_score, 2);
+  ASSERT_EQ(log->messages.size(), 1u);
+  EXPECT_NE(log->messages[0].find("Alpha_2-vs-Beta_1)\")"), std::string::npos);
+  EXPECT_EQ(log->shows[0].players[0].state, 0x9u);
+  EXPECT_EQ(log->shows[0].players[1].state, 0u);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace pg::server
