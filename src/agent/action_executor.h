@@ -1,0 +1,19 @@
+#pragma once
+// Turns the decision of the cycle into the commands to send, using the skills. The body command comes
+// from the intent; the neck and view follow the ball (skills::withLook).
+#include "agent/intent.h"
+#include "skills/skills.h"
+#include "worldmodel/command.h"
+#include "worldmodel/world_model.h"
+
+namespace pg {
+
+struct ExecutionSettings {
+  double positioning_reserve = 2600.0;  // stamina kept when running to a position or dribbling
+  double chase_reserve = 1500.0;        // stamina kept when going for the ball
+};
+
+BodyCommand bodyCommandFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings);
+CommandSet commandsFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings);
+
+}  // namespace pg

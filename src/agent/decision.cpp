@@ -1,0 +1,122 @@
+#include "agent/decision.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agent/set_play.h"
+#include "formations/strategic_position.h"
+
+namespace pg {
+namespace {
+
+constexpr double kGoalHalfWidth = 7.01;  // goal_width / 2
+
+bool isKickOff(PlayMode m) { return m == PlayMode::KickOffLeft || m == PlayMode::KickOffRight; }
+
+// Power for running to a position: hurry when far, save stamina when nearly there.
+double positioningPower(double distance) {
+  if (distance > 10.0) return 100.0;
+  if (distance > 4.0) return 70.0;
+  return 40.0;
+}
+
+Intent goToPosition(const Situation& s, const Vec2& target) {
+  const double d = (target - s.self_pos).norm();
+  if (d < 1.0) return intent::FaceBall{};
+  return intent::GoTo{target, positioningPower(d), 1.0};
+}
+
+// Where the goalie sends a caught or controlled ball: up the wing away from most opponents.
+Vec2 clearTarget(const Situation& s) {
+  int above = 0, below = 0;
+  for (const KnownPlayer& o : s.opponents) (o.pos.y() < 0.0 ? above : below)++;
+  const double side = above < below ? -1.0 : (below < above ? 1.0 : (s.ball_pos.y() < 0.0 ? -1.0 : 1.0));
+  return Vec2(5.0, side * 28.0);
+}
+
+Intent setPlayOrPositioning(const Situation& s, DecisionContext& c) {
+  Vec2 target = strategicPositionOf(s, c.formations);
+  const bool ours = s.ourSetPlay() || ballAwardedTo(s.mode, s.our_side);
+  const bool theirs = !ours && (s.theirSetPlay() || ballAwardedTo(s.mode, opposite(s.our_side)));
+  if (s.ourSetPlay() && isSetPlayTaker(s, c.settings.set_play_urgency_cycles)) {
+    if (s.ball_kickable) return kickableAction(s, c);
+    return intent::InterceptBall{};
+  }
+  if (theirs) {
+    target = keepAwayFromBall(target, s.ball_pos);
+    target.x() = std::clamp(target.x(), -51.5, 51.5);
+    target.y() = std::clamp(target.y(), -33.0, 33.0);
+  }
+  if (isKickOff(s.mode)) target.x() = std::min(target.x(), -0.5);
+  return goToPosition(s, target);
+}
+
+}  // namespace
+
+bool selfInterceptsBall(const Situation& s) {
+  // The goalie only counts as a candidate inside its penalty area, where it would go itself.
+  const bool goalie_counts = inOwnPenaltyArea(s.ball_pos);
+  int best_mate = -1;
+  for (const KnownPlayer& m : s.teammates) {
+    if (m.goalie && !goalie_counts) continue;
+    if (m.intercept_cycles >= 0 && (best_mate < 0 || m.intercept_cycles < best_mate)) best_mate = m.intercept_cycles;
+  }
+  if (s.self_intercept_cycles >= 0 || best_mate >= 0) {
+    if (s.self_intercept_cycles < 0) return false;
+    return best_mate < 0 || s.self_intercept_cycles <= best_mate;
+  }
+  // No estimate at all (ball too fast or far for the horizon): the nearest goes.
+  const double own = (s.self_pos - s.ball_pos).norm();
+  return std::none_of(s.teammates.begin(), s.teammates.end(), [&](const KnownPlayer& m) {
+    return (!m.goalie || goalie_counts) && (m.pos - s.ball_pos).norm() < own;
+  });
+}
+
+double offsideLineOf(const Situation& s) {
+  std::vector<double> xs;
+  for (const KnownPlayer& o : s.opponents) xs.push_back(o.pos.x());
+  std::sort(xs.begin(), xs.end(), std::greater<>());
+  const double second_last = xs.size() >= 2 ? xs[1] : 0.0;
+  return offsideLineX(second_last, s.ball_pos.x());
+}
+
+Vec2 strategicPositionOf(const Situation& s, const FormationSet& formations) {
+  const Formation& f = s.moveAllowed() ? formations.kickOff() : formations.play();
+  return strategicPosition(f, formations, s.self_unum, s.ball_pos, offsideLineOf(s));
+}
+
+Intent kickableAction(const Situation& s, DecisionContext& c) {
+  if (s.self_goalie) return intent::Clear{clearTarget(s)};
+  if (c.formations.roleOf(s.self_unum).kind == RoleKind::Midfielder) {
+    const PassDecision d = c.passes.choose(s, c.rng);
+    if (d.dribble) return intent::Dribble{Vec2(52.5, 0.0)};
+    return intent::Pass{d.receiver_unum, d.target};
+  }
+  std::bernoulli_distribution upper(0.5);
+  const double y = kGoalHalfWidth - c.settings.goal_corner_inset;
+  return intent::Shoot{Vec2(52.5, upper(c.rng) ? -y : y)};
+}
+
+Intent decide(const Situation& s, DecisionContext& c) {
+  if (s.moveAllowed()) {
+    const Vec2 home = c.formations.kickOff().home[std::clamp(s.self_unum, 1, kTeamSize) - 1];
+    if ((home - s.self_pos).norm() > c.settings.teleport_tolerance) return intent::Teleport{home};
+    return intent::FaceBall{};
+  }
+  if (!s.ball_known) return intent::SearchBall{};
+
+  if (s.self_goalie) {
+    if (s.mode == PlayMode::PlayOn && s.ball_catchable) return intent::Catch{};
+    if (s.ourFreeKick() && s.ball_kickable && inOwnPenaltyArea(s.ball_pos)) {
+      if (s.cycles_in_mode < c.settings.goalie_hold_cycles) return intent::FaceBall{};
+      return intent::Clear{clearTarget(s)};
+    }
+  }
+  if (s.mode != PlayMode::PlayOn && s.mode != PlayMode::DropBall) return setPlayOrPositioning(s, c);
+
+  if (s.ball_kickable) return kickableAction(s, c);
+  if (selfInterceptsBall(s) && (!s.self_goalie || inOwnPenaltyArea(s.ball_pos))) return intent::InterceptBall{};
+  return goToPosition(s, strategicPositionOf(s, c.formations));
+}
+
+}  // namespace pg

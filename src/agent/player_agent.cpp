@@ -1,0 +1,232 @@
+#include "agent/player_agent.h"
+
+#include <iostream>
+#include <sstream>
+
+#include "agent/learned_pass_selector.h"
+#include "agent/situation_builder.h"
+#include "formations/role.h"
+#include "learning/possession_tracker.h"
+
+namespace pg {
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+std::string describe(const Intent& intent, const CommandSet& commands) {
+  return std::string(intentName(intent)) + " -> " + commands.toWire();
+}
+
+}  // namespace
+
+PlayerAgent::PlayerAgent(PlayerOptions options, FormationSet formations, std::uint64_t seed)
+    : options_(std::move(options)),
+      formations_(std::move(formations)),
+      rng_(seed),
+      connection_(options_.host, options_.port),
+      wm_(options_.team),
+      log_(options_.log_dir, parseLogLevel(options_.log_level).value_or(LogLevel::Off)),
+      passes_(std::make_unique<UniformPassSelector>()) {
+  execution_.positioning_reserve = options_.stamina_reserve;
+  wm_.setGoalie(options_.goalie);
+}
+
+PlayerAgent::~PlayerAgent() = default;
+
+void PlayerAgent::log(LogLevel level, const std::string& text) { log_.write(level, wm_.cycle(), text); }
+
+int PlayerAgent::run() {
+  if (!connect()) return 1;
+  last_receive_ = Clock::now();
+  const auto silence = std::chrono::duration<double>(options_.server_timeout_s);
+  while (!game_over_) {
+    const auto datagram = connection_.receive(nextTimeout());
+    const auto now = Clock::now();
+    if (datagram) {
+      last_receive_ = now;
+      handle(parser_.parse(*datagram));
+    } else if (now - last_receive_ > silence) {
+      std::cerr << "player " << wm_.unum() << ": no message from the server for " << options_.server_timeout_s
+                << " s, exiting\n";
+      log(LogLevel::Info, "server silent, exiting");
+      break;
+    }
+    if (see_deadline_ && Clock::now() >= *see_deadline_) {
+      see_deadline_.reset();
+      if (timing_.onSeeDeadline()) act(false);
+    }
+  }
+  finishGame();
+  connection_.send("(bye)");
+  return 0;
+}
+
+bool PlayerAgent::connect() {
+  const std::string hello = options_.reconnect_unum > 0 ? reconnectMessage(options_.team, options_.reconnect_unum)
+                                                        : initMessage(options_.team, options_.version, options_.goalie);
+  const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(
+      std::chrono::duration<double>(options_.init_timeout_s));
+  for (int attempt = 0; attempt < options_.init_attempts && !initialised_ && !init_error_; ++attempt) {
+    connection_.resetPeer();
+    connection_.send(hello);
+    const auto until = Clock::now() + wait;
+    while (!initialised_ && !init_error_ && Clock::now() < until) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
+      if (auto datagram = connection_.receive(std::max(left, std::chrono::milliseconds(1))))
+        handle(parser_.parse(*datagram));
+    }
+  }
+  if (!initialised_) {
+    std::cerr << "player: no " << (init_error_ ? "valid " : "") << "init reply from " << options_.host << ":"
+              << options_.port << "\n";
+    return false;
+  }
+  return true;
+}
+
+void PlayerAgent::setUpAfterInit() {
+  log_.open(options_.team, wm_.unum());
+  log(LogLevel::Info, "connected as " + std::string(1, sideChar(wm_.side())) + " " + std::to_string(wm_.unum()) +
+                          " (server port " + std::to_string(connection_.peerPort()) + ")");
+  if (formations_.roleOf(wm_.unum()).kind == RoleKind::Midfielder) {
+    try {
+      learner_ = std::make_unique<learning::PassLearningAgent>(options_.learning, wm_.unum());
+      passes_ = std::make_unique<LearnedPassSelector>(*learner_);
+    } catch (const std::exception& e) {
+      // A player without its learner still plays (uniform passes); the reason is printed once.
+      std::cerr << "player " << wm_.unum() << ": learning disabled: " << e.what() << "\n";
+    }
+  }
+}
+
+void PlayerAgent::handle(const SensorMessage& message) {
+  std::visit(Overloaded{
+                 [&](const InitReply& init) {
+                   InitReply reply = init;
+                   if (reply.reconnect) reply.unum = options_.reconnect_unum;
+                   wm_.applyInit(reply);
+                   wm_.setGoalie(options_.goalie);
+                   if (!initialised_) {
+                     initialised_ = true;
+                     setUpAfterInit();
+                   }
+                 },
+                 [&](const BodySense& body) {
+                   wm_.applyBodySense(body);
+                   onBodySense(body);
+                 },
+                 [&](const VisualObservation& see) {
+                   wm_.applySee(see);
+                   onSee();
+                 },
+                 [&](const ThinkMessage&) { onThink(); },
+                 [&](const ServerReply& reply) {
+                   if (reply.kind == ServerReply::Kind::Error) {
+                     if (!initialised_) init_error_ = true;
+                     std::cerr << "player " << wm_.unum() << ": server error: " << reply.text << "\n";
+                   }
+                   log(LogLevel::Debug, "server reply: " + reply.text);
+                 },
+                 [&](const MalformedMessage& bad) { log(LogLevel::Error, "malformed message: " + bad.reason); },
+                 [&](const auto& other) { wm_.apply(SensorMessage(other)); },
+             },
+             message);
+  if (initialised_ && wm_.playMode() == PlayMode::TimeOver) game_over_ = true;
+}
+
+void PlayerAgent::onBodySense(const BodySense& body) {
+  sensed_ = true;
+  trackPlayMode();
+  if (wm_.serverParam().synch_mode) timing_.setSynchMode(true);
+  switch (timing_.onSenseBody(body.view_width)) {
+    case ActionTiming::Next::ActNow: act(false); break;
+    case ActionTiming::Next::WaitForSee:
+      see_deadline_ = Clock::now() + std::chrono::microseconds(static_cast<long>(options_.see_wait_ms * 1000.0));
+      break;
+    case ActionTiming::Next::WaitForThink: break;
+  }
+}
+
+void PlayerAgent::onSee() {
+  if (timing_.onSee()) {
+    see_deadline_.reset();
+    act(false);
+  }
+}
+
+void PlayerAgent::onThink() {
+  timing_.onThink();
+  see_deadline_.reset();
+  if (sensed_ && timing_.pending()) {
+    act(true);
+  } else {
+    connection_.send("(done)");  // nothing new since the last think: just let the server go on
+  }
+}
+
+void PlayerAgent::trackPlayMode() {
+  if (wm_.playMode() != last_mode_) {
+    log(LogLevel::Info, "play mode " + std::string(toString(wm_.playMode())));
+    last_mode_ = wm_.playMode();
+    cycles_in_mode_ = 0;
+  } else {
+    ++cycles_in_mode_;
+  }
+}
+
+void PlayerAgent::act(bool with_done) {
+  timing_.acted();
+  const Situation s = situationFrom(wm_, cycles_in_mode_);
+  if (learner_) observePossession(s);
+  DecisionContext context{formations_, *passes_, rng_, {}};
+  context.settings.set_play_urgency_cycles = options_.set_play_urgency_cycles;
+  const Intent intent = decide(s, context);
+  const CommandSet commands = commandsFor(intent, wm_, execution_);
+  wm_.recordCommand(commands);
+  std::string datagram = commands.toWire();
+  if (with_done) datagram += "(done)";
+  if (!datagram.empty()) connection_.send(datagram);
+  if (log_.enabled(LogLevel::Debug)) log(LogLevel::Debug, describe(intent, commands));
+}
+
+void PlayerAgent::observePossession(const Situation& s) {
+  learning::PossessionObservation obs;
+  obs.cycle = s.cycle;
+  obs.play_mode = s.mode;
+  obs.our_side = s.our_side;
+  obs.nearest = learning::nearestToBall(worldViewFrom(s), s.ball_known ? std::optional<Vec2>(s.ball_pos)
+                                                                       : std::nullopt);
+  if (auto report = learner_->observeCycle(obs); report && log_.enabled(LogLevel::Info)) {
+    std::ostringstream text;
+    text << "episode " << report->episode.begin << ".." << report->episode.end << " decisions "
+         << report->decisions << " reward " << report->reward << (report->learned ? " learned" : "");
+    log(LogLevel::Info, text.str());
+  }
+}
+
+void PlayerAgent::finishGame() {
+  if (learner_) {
+    try {
+      learner_->endGame(wm_.cycle());
+    } catch (const std::exception& e) {
+      std::cerr << "player " << wm_.unum() << ": saving the learner failed: " << e.what() << "\n";
+    }
+  }
+  log(LogLevel::Info, "game over, score " + std::to_string(wm_.ourScore()) + ":" + std::to_string(wm_.theirScore()));
+}
+
+std::chrono::milliseconds PlayerAgent::nextTimeout() const {
+  using std::chrono::milliseconds;
+  const auto now = Clock::now();
+  auto limit = std::chrono::duration_cast<milliseconds>(
+      std::chrono::duration<double>(options_.server_timeout_s) - (now - last_receive_));
+  if (see_deadline_) limit = std::min(limit, std::chrono::duration_cast<milliseconds>(*see_deadline_ - now));
+  return std::max(limit, milliseconds(1));
+}
+
+}  // namespace pg

@@ -1,0 +1,55 @@
+#pragma once
+// The player's settings: command line first, then the conf file (conf/player.conf), then defaults.
+// The learning settings start from conf/learning.conf (the learning module's format) and the
+// command line overrides them.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "learning/learning_options.h"
+
+namespace pg {
+
+struct PlayerOptions {
+  std::string host = "127.0.0.1";
+  int port = 6000;
+  std::string team = "PassGrad";
+  bool goalie = false;
+  std::string conf = "conf/player.conf";
+  std::optional<std::uint64_t> seed;  // none: the program draws one
+  std::string log_dir = ".";
+  std::string log_level = "off";
+  int reconnect_unum = 0;             // > 0: (reconnect TEAM UNUM) instead of (init ...)
+
+  // Settings usually kept in the conf file.
+  std::string formations = "conf/formations.conf";
+  std::string learning_conf = "conf/learning.conf";
+  double server_timeout_s = 5.0;      // exit when nothing came from the server for this long
+  double see_wait_ms = 20.0;          // real-time mode: how long to wait for a due see after sense_body
+  double init_timeout_s = 3.0;        // wait for the init reply before sending init again
+  int init_attempts = 3;
+  double stamina_reserve = 2600.0;    // do not dash below this stamina when positioning
+  int set_play_urgency_cycles = 30;   // after this long in our set play, the second nearest goes too
+  int version = 19;
+
+  learning::LearningOptions learning;
+};
+
+struct OptionsError {
+  std::string message;
+  std::string usage;
+};
+struct HelpRequested {
+  std::string text;
+};
+
+using OptionsResult = std::variant<PlayerOptions, OptionsError, HelpRequested>;
+
+// Parses argv (argv[0] is the program name). Reads the conf file named by --conf (a missing default
+// conf file is not an error, a missing explicit one is) and the learning conf.
+OptionsResult parsePlayerOptions(int argc, const char* const* argv);
+OptionsResult parsePlayerOptions(const std::vector<std::string>& args);
+
+}  // namespace pg

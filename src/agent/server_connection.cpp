@@ -1,0 +1,81 @@
+#include "agent/server_connection.h"
+
+#include <boost/asio/ip/address.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace pg {
+namespace asio = boost::asio;
+using asio::ip::udp;
+
+namespace {
+constexpr std::size_t kMaxDatagram = 8192;  // the server's MaxMesg
+}
+
+ServerConnection::ServerConnection(const std::string& host, int port) : socket_(io_) {
+  boost::system::error_code ec;
+  udp::resolver resolver(io_);
+  const auto results = resolver.resolve(udp::v4(), host, std::to_string(port), ec);
+  if (ec || results.empty()) throw std::runtime_error("cannot resolve server host '" + host + "': " + ec.message());
+  init_endpoint_ = *results.begin();
+  socket_.open(udp::v4(), ec);
+  if (ec) throw std::runtime_error("cannot open UDP socket: " + ec.message());
+  socket_.bind(udp::endpoint(udp::v4(), 0), ec);
+  if (ec) throw std::runtime_error("cannot bind UDP socket: " + ec.message());
+  buffer_.resize(kMaxDatagram + 1);
+}
+
+bool ServerConnection::send(std::string_view message) {
+  std::string datagram(message);
+  datagram.push_back('\0');
+  boost::system::error_code ec;
+  socket_.send_to(asio::buffer(datagram), peer_known_ ? peer_ : init_endpoint_, 0, ec);
+  return !ec;
+}
+
+void ServerConnection::resetPeer() { peer_known_ = false; }
+
+std::optional<std::string> ServerConnection::receive(std::chrono::milliseconds timeout) {
+  std::optional<std::string> result;
+  udp::endpoint sender;
+  bool done = false;
+  socket_.async_receive_from(asio::buffer(buffer_.data(), kMaxDatagram), sender,
+                             [&](const boost::system::error_code& ec, std::size_t n) {
+                               done = true;
+                               if (ec) return;
+                               std::size_t len = n;
+                               while (len > 0 && buffer_[len - 1] == '\0') --len;
+                               result.emplace(buffer_.data(), len);
+                             });
+  io_.restart();
+  io_.run_for(timeout);
+  if (!done) {
+    // Timed out: cancel the read and let its handler run so the next call starts clean.
+    socket_.cancel();
+    io_.restart();
+    io_.run();
+  }
+  // Any first answer fixes the peer: a server on a multi-homed host may answer from another address.
+  if (result && !peer_known_) {
+    peer_ = sender;
+    peer_known_ = true;
+  }
+  return result;
+}
+
+unsigned short ServerConnection::localPort() const {
+  boost::system::error_code ec;
+  return socket_.local_endpoint(ec).port();
+}
+
+std::string initMessage(const std::string& team, double version, bool goalie) {
+  std::ostringstream s;
+  s << "(init " << team << " (version " << version << ")" << (goalie ? " (goalie)" : "") << ")";
+  return s.str();
+}
+
+std::string reconnectMessage(const std::string& team, int unum) {
+  return "(reconnect " + team + " " + std::to_string(unum) + ")";
+}
+
+}  // namespace pg

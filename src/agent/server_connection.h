@@ -1,0 +1,45 @@
+#pragma once
+// The UDP link to the server. The first datagram goes to the well-known player port; the server then
+// answers from a port of its own for this client, and every later datagram goes there. Every datagram
+// we send ends in one NUL byte, as the protocol asks.
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/udp.hpp>
+#include <chrono>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace pg {
+
+class ServerConnection {
+ public:
+  // Resolves host:port; throws std::runtime_error with a clear message when that fails.
+  ServerConnection(const std::string& host, int port);
+
+  // Sends to the server's per-client port once known, to the well-known port before.
+  bool send(std::string_view message);
+  // Forget the per-client port (before sending init/reconnect again).
+  void resetPeer();
+
+  // Blocks until a datagram arrives or `timeout` passes. The NUL terminator is stripped. The first
+  // datagram from the server fixes the per-client port.
+  std::optional<std::string> receive(std::chrono::milliseconds timeout);
+
+  bool peerKnown() const { return peer_known_; }
+  unsigned short peerPort() const { return peer_.port(); }
+  unsigned short localPort() const;
+
+ private:
+  boost::asio::io_context io_;
+  boost::asio::ip::udp::socket socket_;
+  boost::asio::ip::udp::endpoint init_endpoint_;
+  boost::asio::ip::udp::endpoint peer_;
+  bool peer_known_ = false;
+  std::string buffer_;
+};
+
+// "(init TEAM (version V))" with "(goalie)" for the goalkeeper, or "(reconnect TEAM UNUM)".
+std::string initMessage(const std::string& team, double version, bool goalie);
+std::string reconnectMessage(const std::string& team, int unum);
+
+}  // namespace pg

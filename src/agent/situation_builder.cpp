@@ -1,0 +1,64 @@
+#include "agent/situation_builder.h"
+
+namespace pg {
+namespace {
+
+KnownPlayer known(const Player& p) {
+  KnownPlayer k;
+  k.unum = p.unum;
+  k.pos = p.pos;
+  k.last_seen_cycle = p.last_seen_cycle;
+  k.goalie = p.goalie;
+  return k;
+}
+
+learning::SeenPlayer seen(const KnownPlayer& k) {
+  learning::SeenPlayer p;
+  if (k.unum > 0) p.unum = k.unum;
+  p.position = k.pos;
+  p.last_seen_cycle = k.last_seen_cycle;
+  return p;
+}
+
+}  // namespace
+
+Situation situationFrom(const WorldModel& wm, int cycles_in_mode) {
+  Situation s;
+  s.cycle = wm.cycle();
+  s.mode = wm.playMode();
+  s.our_side = wm.side();
+  s.cycles_in_mode = cycles_in_mode;
+  const Self& self = wm.self();
+  s.self_unum = self.unum;
+  s.self_goalie = self.goalie;
+  s.self_pos = self.pos;
+  s.stamina = self.stamina;
+  s.ball_known = wm.ballConfidence() >= kBallKnownConfidence;
+  s.ball_pos = wm.ball().pos;
+  s.ball_vel = wm.ball().vel;
+  s.ball_kickable = wm.ballKickable();
+  s.ball_catchable = wm.ballCatchable();
+  s.self_intercept_cycles = wm.selfIntercept().cycles;
+  const int now = wm.cycle();
+  for (const Player* p : wm.teammates()) {
+    if (p == nullptr || p->confidence(now) <= 0.0) continue;
+    KnownPlayer k = known(*p);
+    k.intercept_cycles = wm.playerIntercept(*p).cycles;
+    s.teammates.push_back(k);
+  }
+  for (const Player* p : wm.opponents())
+    if (p != nullptr && p->confidence(now) > 0.0) s.opponents.push_back(known(*p));
+  return s;
+}
+
+learning::WorldView worldViewFrom(const Situation& s) {
+  learning::WorldView v;
+  v.current_cycle = s.cycle;
+  v.self_unum = s.self_unum;
+  v.self_position = s.self_pos;
+  for (const KnownPlayer& k : s.teammates) v.teammates.push_back(seen(k));
+  for (const KnownPlayer& k : s.opponents) v.opponents.push_back(seen(k));
+  return v;
+}
+
+}  // namespace pg
