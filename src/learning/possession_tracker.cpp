@@ -10,6 +10,12 @@ Team other(Team t) { return t == Team::Us ? Team::Them : Team::Us; }
 
 bool isGoal(PlayMode mode) { return mode == PlayMode::GoalLeft || mode == PlayMode::GoalRight; }
 
+// Choice: with the ball dead between periods or after a goal nobody can begin to keep it.
+bool isDeadBall(PlayMode mode) {
+  return isGoal(mode) || mode == PlayMode::BeforeKickOff || mode == PlayMode::FirstHalfOver ||
+         mode == PlayMode::TimeOver;
+}
+
 }  // namespace
 
 NearestToBall nearestToBall(const WorldView& view, const std::optional<Vec2>& ball) {
@@ -82,6 +88,10 @@ PossessionUpdate PossessionTracker::handleNearest(const PossessionObservation& o
   if (last_cycle_ && cycle <= *last_cycle_) return update;
   last_cycle_ = cycle;
   if (observation.nearest == NearestToBall::Unknown) {
+    run_.reset();
+    return update;
+  }
+  if (isDeadBall(observation.play_mode)) {
     run_.reset();
     return update;
   }

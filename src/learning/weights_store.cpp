@@ -73,12 +73,14 @@ std::string formatWeights(const WeightsRecord& record) {
   out << "\n";
   out << "games_learned " << record.games_learned << "\n";
   out << "episodes_learned " << record.episodes_learned << "\n";
+  out << "end\n";
   return out.str();
 }
 
 WeightsRecord parseWeights(std::string_view text, std::string_view source) {
   WeightsRecord record;
   bool have_header = false, have_unum = false, have_weights = false, have_games = false, have_episodes = false;
+  bool have_end = false;
   int line_no = 0;
   std::istringstream in{std::string(text)};
   for (std::string line; std::getline(in, line);) {
@@ -95,6 +97,7 @@ WeightsRecord parseWeights(std::string_view text, std::string_view source) {
       continue;
     }
     const std::string& key = w[0];
+    if (have_end) fail(source, line_no, "content after 'end'");
     auto once = [&](bool& seen) {
       if (seen) fail(source, line_no, "duplicate key '" + key + "'");
       seen = true;
@@ -114,6 +117,9 @@ WeightsRecord parseWeights(std::string_view text, std::string_view source) {
       long& value = games ? record.games_learned : record.episodes_learned;
       if (w.size() != 2 || !parseNumber(w[1], value) || value < 0)
         fail(source, line_no, "expected '" + key + " <non-negative integer>'");
+    } else if (key == "end") {
+      if (w.size() != 1) fail(source, line_no, "expected 'end' alone");
+      have_end = true;
     } else {
       fail(source, line_no, "unknown key '" + key + "'");
     }
@@ -122,6 +128,7 @@ WeightsRecord parseWeights(std::string_view text, std::string_view source) {
   const char* missing = !have_unum ? "unum" : !have_weights ? "weights" : !have_games ? "games_learned"
                         : !have_episodes ? "episodes_learned" : nullptr;
   if (missing) fail(source, line_no, std::string("missing key '") + missing + "'");
+  if (!have_end) fail(source, line_no, "missing the final 'end' line (file cut short?)");
   return record;
 }
 

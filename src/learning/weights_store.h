@@ -7,7 +7,8 @@
 //   weights <w1> <w2> <w3> <w4> <w5>
 //   games_learned <n>
 //   episodes_learned <n>
-// Lines starting with '#' and blank lines are ignored; every key exactly once.
+//   end
+// The closing "end" makes a file cut short detectable even when the cut falls after a digit. Lines starting with '#' and blank lines are ignored; every key exactly once.
 #include <filesystem>
 #include <functional>
 #include <optional>

@@ -1,0 +1,242 @@
+// The learner behind its agent-facing interface: choices, episodes, updates, files, modes.
+#include "learning/pass_learning_agent.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "temp_dir.h"
+
+namespace pg::learning {
+namespace {
+
+using testing::TempDir;
+
+WorldView sampleView(int cycle) {
+  WorldView v;
+  v.current_cycle = cycle;
+  v.self_unum = 8;
+  v.self_position = {0, 0};
+  v.teammates = {{6, Vec2{-15, 10}, cycle - 3}, {9, Vec2{20, -5}, cycle - 40}, {11, Vec2{35, 5}, cycle}};
+  v.opponents = {{std::nullopt, Vec2{10, -3}, cycle}, {4, Vec2{30, 8}, cycle - 2}, {5, Vec2{-5, 20}, cycle - 10}};
+  return v;
+}
+
+// The heuristics of the view's actions in the agent's order (teammates, then self).
+std::vector<HeuristicValues> actionsOf(const WorldView& v) {
+  std::vector<Vec2> opp;
+  for (const auto& o : v.opponents) opp.push_back(o.position);
+  std::vector<HeuristicValues> a;
+  for (const auto& t : v.teammates)
+    a.push_back(evaluateHeuristics(v.self_position, {false, t.position, t.last_seen_cycle}, opp, v.current_cycle));
+  a.push_back(evaluateHeuristics(v.self_position, {true, v.self_position, v.current_cycle}, opp, v.current_cycle));
+  return a;
+}
+
+std::size_t actionIndex(const ActionChoice& c, const WorldView& v) {
+  return c.dribble ? v.teammates.size() : *c.teammate_index;
+}
+
+LearningOptions optionsIn(const TempDir& dir, PolicyMode mode) {
+  LearningOptions o;
+  o.policy = mode;
+  o.weights_dir = dir.path() / "weights";
+  o.episode_log = (dir.path() / "log_{unum}.csv").string();
+  return o;
+}
+
+std::optional<EpisodeReport> feed(PassLearningAgent& agent, int from, int to, NearestToBall nearest) {
+  std::optional<EpisodeReport> last;
+  for (int c = from; c <= to; ++c)
+    if (auto r = agent.observeCycle({c, nearest, PlayMode::PlayOn, Side::Left})) last = r;
+  return last;
+}
+
+std::size_t countLines(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::size_t n = 0;
+  for (std::string l; std::getline(in, l);) ++n;
+  return n;
+}
+
+TEST(PassLearningAgent, RandomModeIsUniformAndNeverWritesWeights) {
+  TempDir dir;
+  PassLearningAgent agent(optionsIn(dir, PolicyMode::Random), 8);
+  std::mt19937_64 rng(1);
+  const WorldView v = sampleView(100);
+  int dribbles = 0, to11 = 0;
+  for (int i = 0; i < 400; ++i) {
+    const ActionChoice c = agent.choosePass(v, rng);
+    EXPECT_DOUBLE_EQ(c.probability, 0.25);
+    dribbles += c.dribble;
+    to11 += c.receiver_unum == 11;
+  }
+  EXPECT_GT(dribbles, 60);
+  EXPECT_GT(to11, 60);
+  feed(agent, 1, 20, NearestToBall::Us);
+  agent.choosePass(sampleView(21), rng);
+  const auto report = feed(agent, 21, 40, NearestToBall::Them);
+  ASSERT_TRUE(report);
+  EXPECT_FALSE(report->learned);
+  agent.endGame(50);
+  EXPECT_EQ(agent.weights(), Weights{});
+  EXPECT_FALSE(std::filesystem::exists(weightsPath(dir.path() / "weights", 8)));
+}
+
+TEST(PassLearningAgent, DribbleAndPassChoicesNameTheReceiver) {
+  TempDir dir;
+  PassLearningAgent agent(optionsIn(dir, PolicyMode::Random), 8);
+  std::mt19937_64 rng(4);
+  const WorldView v = sampleView(10);
+  for (int i = 0; i < 50; ++i) {
+    const auto c = agent.choosePass(v, rng);
+    if (c.dribble) {
+      EXPECT_EQ(c.receiver_unum, 8);
+      EXPECT_EQ(c.target, v.self_position);
+      EXPECT_FALSE(c.teammate_index);
+    } else {
+      ASSERT_TRUE(c.teammate_index);
+      EXPECT_EQ(c.receiver_unum, v.teammates[*c.teammate_index].unum);
+      EXPECT_EQ(c.target, v.teammates[*c.teammate_index].position);
+    }
+  }
+}
+
+TEST(PassLearningAgent, LearnModeAppliesTheUpdateAndSavesAtGameEnd) {
+  TempDir dir;
+  const LearningOptions options = optionsIn(dir, PolicyMode::Learn);
+  Weights expected{};
+  {
+    PassLearningAgent agent(options, 8);
+    std::mt19937_64 rng(7);
+    feed(agent, 1, 7, NearestToBall::Us);  // our episode from cycle 1
+    ASSERT_EQ(agent.tracker().episodeBegin(), 1);
+    const WorldView v = sampleView(8);
+    const ActionChoice c = agent.choosePass(v, rng);
+    // Independent expectation: w = 0, so pi is uniform and e_j = (U_j(a) - mean_j) / T.
+    const auto actions = actionsOf(v);
+    for (std::size_t j = 0; j < kHeuristicCount; ++j) {
+      double mean = 0;
+      for (const auto& u : actions) mean += u[j] / static_cast<double>(actions.size());
+      expected[j] = 0.1 * (-1.0 / 30.0) * (actions[actionIndex(c, v)][j] - mean) / 10.0;
+    }
+    feed(agent, 8, 30, NearestToBall::Us);
+    const auto report = feed(agent, 31, 36, NearestToBall::Them);  // they keep from 31: L = 30
+    ASSERT_TRUE(report);
+    EXPECT_TRUE(report->learned);
+    EXPECT_EQ(report->episode.length(), 30);
+    EXPECT_EQ(report->decisions, 1u);
+    EXPECT_DOUBLE_EQ(report->reward, -1.0 / 30.0);
+    for (std::size_t j = 0; j < kHeuristicCount; ++j) EXPECT_NEAR(agent.weights()[j], expected[j], 1e-15) << j;
+    EXPECT_FALSE(std::filesystem::exists(weightsPath(options.weights_dir, 8)));  // N = 50 not reached
+    agent.endGame(100);
+    agent.endGame(101);  // harmless
+  }
+  const auto saved = loadWeights(weightsPath(options.weights_dir, 8), 8);
+  ASSERT_TRUE(saved);
+  EXPECT_EQ(saved->games_learned, 1);
+  EXPECT_EQ(saved->episodes_learned, 1);
+  for (std::size_t j = 0; j < kHeuristicCount; ++j) EXPECT_NEAR(saved->weights[j], expected[j], 1e-15);
+  EXPECT_EQ(countLines(dir / "log_8.csv"), 2u);
+
+  // The next game resumes from the file and appends to the log.
+  PassLearningAgent next(options, 8);
+  EXPECT_EQ(next.weights(), saved->weights);
+  EXPECT_EQ(next.record().games_learned, 1);
+  std::mt19937_64 rng(9);
+  feed(next, 1, 10, NearestToBall::Us);
+  next.choosePass(sampleView(11), rng);
+  feed(next, 11, 20, NearestToBall::Us);
+  const auto closed = next.endGame(25);  // the open episode is learned from at the end
+  ASSERT_TRUE(closed);
+  EXPECT_EQ(closed->episode.reason, EpisodeEnd::GameEnd);
+  EXPECT_TRUE(closed->learned);
+  const auto again = loadWeights(weightsPath(options.weights_dir, 8), 8);
+  EXPECT_EQ(again->games_learned, 2);
+  EXPECT_EQ(again->episodes_learned, 2);
+  std::ifstream log(dir / "log_8.csv");
+  std::string header, first, second;
+  std::getline(log, header);
+  std::getline(log, first);
+  std::getline(log, second);
+  EXPECT_EQ(EpisodeLog::parseRow(second).episode, 2);
+  EXPECT_EQ(EpisodeLog::parseRow(second).weights, again->weights);
+}
+
+TEST(PassLearningAgent, DecisionsInARunThatNeverKeptTheBallAreNotRewarded) {
+  TempDir dir;
+  PassLearningAgent agent(optionsIn(dir, PolicyMode::Learn), 8);
+  std::mt19937_64 rng(3);
+  feed(agent, 1, 20, NearestToBall::Them);
+  feed(agent, 21, 23, NearestToBall::Us);  // three cycles of ours
+  agent.choosePass(sampleView(22), rng);
+  feed(agent, 24, 40, NearestToBall::Them);
+  feed(agent, 41, 60, NearestToBall::Us);  // our episode 41..61, no decision in it
+  const auto report = feed(agent, 61, 70, NearestToBall::Them);
+  ASSERT_TRUE(report);
+  EXPECT_EQ(report->decisions, 0u);
+  EXPECT_FALSE(report->learned);
+  EXPECT_EQ(agent.weights(), Weights{});
+}
+
+TEST(PassLearningAgent, SavesEveryNLearnedEpisodes) {
+  TempDir dir;
+  LearningOptions options = optionsIn(dir, PolicyMode::Learn);
+  options.save_every_episodes = 2;
+  options.episode_log = "none";
+  PassLearningAgent agent(options, 7);
+  std::mt19937_64 rng(5);
+  const auto path = weightsPath(options.weights_dir, 7);
+  int c = 1;
+  for (int episode = 1; episode <= 2; ++episode) {
+    feed(agent, c, c + 9, NearestToBall::Us);
+    WorldView v = sampleView(c + 9);
+    v.self_unum = 7;
+    agent.choosePass(v, rng);
+    feed(agent, c + 10, c + 20, NearestToBall::Them);
+    c += 40;
+    EXPECT_EQ(std::filesystem::exists(path), episode == 2) << episode;
+  }
+  EXPECT_EQ(loadWeights(path, 7)->episodes_learned, 2);
+  EXPECT_EQ(loadWeights(path, 7)->games_learned, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "log_7.csv"));
+}
+
+TEST(PassLearningAgent, GreedyUsesLoadedWeightsAndNeverChangesThem) {
+  TempDir dir;
+  const LearningOptions options = optionsIn(dir, PolicyMode::Greedy);
+  EXPECT_THROW(PassLearningAgent(options, 8), WeightsFileError);  // nothing learned to evaluate
+  const WeightsRecord learned{8, {0, 0, 0, 10, 0}, 50, 900};       // U4: nearest to the goal wins
+  saveWeights(weightsPath(options.weights_dir, 8), learned);
+  PassLearningAgent agent(options, 8);
+  EXPECT_EQ(agent.temperature(), 0.01);
+  std::mt19937_64 rng(2);
+  feed(agent, 1, 10, NearestToBall::Us);
+  for (int i = 0; i < 100; ++i) {
+    const auto choice = agent.choosePass(sampleView(11), rng);
+    EXPECT_EQ(choice.receiver_unum, 11);  // (35, 5) is the teammate nearest the opponent goal
+    EXPECT_NEAR(choice.probability, 1.0, 1e-12);
+  }
+  const auto report = feed(agent, 11, 30, NearestToBall::Them);
+  ASSERT_TRUE(report);
+  EXPECT_FALSE(report->learned);
+  agent.endGame(40);
+  EXPECT_EQ(agent.weights(), learned.weights);
+  EXPECT_EQ(loadWeights(weightsPath(options.weights_dir, 8), 8), learned);  // file untouched
+}
+
+TEST(PassLearningAgent, AMalformedWeightsFileStopsTheStart) {
+  TempDir dir;
+  const LearningOptions options = optionsIn(dir, PolicyMode::Learn);
+  std::filesystem::create_directories(options.weights_dir);
+  std::ofstream(weightsPath(options.weights_dir, 8)) << "passgrad-weights 1\nunum 8\nweights 1 2\n";
+  EXPECT_THROW(PassLearningAgent(options, 8), WeightsFileError);
+  LearningOptions bad = optionsIn(dir, PolicyMode::Random);
+  bad.temperature = 0;
+  EXPECT_THROW(PassLearningAgent(bad, 8), LearningOptionsError);
+}
+
+}  // namespace
+}  // namespace pg::learning
