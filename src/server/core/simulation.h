@@ -85,20 +85,38 @@ class Simulation {
 
   // --- used by the command executors and referees (not part of server-io's contract) ---
   std::mt19937_64& rng() { return rng_; }
-  double uniform(double lo, double hi);    // 0 when noise is off and lo == -hi; lo when lo == hi
+  double uniform(double lo, double hi);    // with noise off: the midpoint (0 for symmetric ranges)
   bool bernoulli(double p);                // with noise off: p >= 0.5
   void announce(std::string text);         // referee message
-  void changePlayMode(PlayMode mode);      // announces it (except goals)
+  void changePlayMode(PlayMode mode);      // announces it (except goals) and tells the referees
   void changePlayerType(PlayerId id, int type);
   void recoverAll();                       // stamina, effort, recovery, capacity, hear capacity
   Referees& referees() { return *referees_; }
   // True for the modes in which kick/tackle have no effect (spec 3.4).
   bool isDeadBallMode() const;
+  // Ball to `pos` at rest; `kick_off_side` remembers who takes the restart (nullopt = neutral).
+  void placeBall(std::optional<Side> kick_off_side, const Vec2& pos);
+  void placeBall(PlayMode mode, std::optional<Side> kick_off_side, const Vec2& pos);
+  std::optional<Side> kickOffSide() const { return kick_off_side_; }
+  void clearBallCatcher() { state_.ball_holder.reset(); }
+  void collisions();                       // iterative ball/player and player/player separation
+  void placePlayersInField();              // players outside pitch+margin pulled back to its edge
+  void score(Side side);                   // counts only for a team that has players
+  void callHalfTime(Side kick_off_side, int half_count);
+  void dropBall(const Vec2& pos);          // drop_ball then play_on at once
+  bool teamEnabled(Side side) const;
+  bool ballKickable(const PlayerState& p) const;
+  void setLastPlayOnStart(int time) { last_playon_start_ = time; }
 
  private:
   friend class CommandExecutor;
   void placeAtBench(PlayerState& p) const;
-  void resetCycleState();
+  void recoverPlayer(PlayerState& p) const;
+  void assignPlayerTypes();
+  void kickOff();
+  void stepPlayers();   // leg effects, command-flag reset, arm age (4.1 step 1)
+  void moveObjects();   // _inc of every enabled object, collisions, held ball
+  void updatePlayerCapacities();
 
   ServerParam sp_;
   PlayerParam pp_;
@@ -109,6 +127,10 @@ class Simulation {
   SimEvents events_;
   std::unique_ptr<Referees> referees_;
   std::array<bool, 2> team_claimed_{false, false};
+  std::optional<Side> kick_off_side_;
+  int last_playon_start_ = 0;
+  bool trainer_ear_ = false;
+  bool trainer_eye_ = false;
 };
 
 }  // namespace pg::server

@@ -34,12 +34,32 @@ struct BallState {
 
 enum class ViewWidth { Narrow, Normal, Wide };
 
-// The pointing arm (spec 3.10): timers count down once per step.
+// The pointing arm (spec 3.10). `timer` counts cycles since the last pointto (ages once per step);
+// it starts "expired" so a fresh player is movable and not pointing.
 struct ArmState {
-  bool pointing = false;
   Vec2 target{0.0, 0.0};  // global point the arm points at
-  int movable_in = 0;     // cycles until a new pointto is accepted
-  int expires_in = 0;     // cycles until the pointing ends
+  int timer = 1 << 20;
+  bool movable(int point_to_ban) const { return timer >= point_to_ban; }
+  bool pointing(int point_to_duration) const { return timer < point_to_duration; }
+  int movableIn(int point_to_ban) const { return movable(point_to_ban) ? 0 : point_to_ban - timer; }
+  int expiresIn(int point_to_duration) const { return pointing(point_to_duration) ? point_to_duration - timer : 0; }
+};
+
+// One leg's command of the current cycle (the split dash drives the legs separately, spec 3.1).
+struct LegCommand {
+  enum class Type { None, Dash, Turn, Move, Tackle } type = Type::None;
+  double power = 0.0;
+  double dir = 0.0;
+};
+
+// Per-cycle bookkeeping of the exclusive body command (spec 3): internal to the core, but kept
+// here so that the whole game state is one copyable value.
+struct CommandSlots {
+  bool body_done = false;
+  bool turn_neck_done = false;
+  int kick_cycles = -1;  // >= 0: kicked (or tried to) in the previous cycle -> fullstate 'k'
+  int dash_cycles = -1;  // >= 0: dashed in the previous cycle (foul detection)
+  LegCommand left, right;
 };
 
 // Which forms of hearing a player wants, per team (spec 3.10 `ear`); index 0 = own team, 1 = opponents.
@@ -106,8 +126,14 @@ struct PlayerState {
   Card card = Card::None;
   int catch_ban = 0;           // cycles until the next catch is allowed
   int goalie_moves = 0;        // moves made while holding the ball in the current free kick
-  bool dashed_last_cycle = false;
+  // `flags` collects what happens during the current cycle (commands, then the step); at the end of
+  // step() it is copied to `shown_flags` (what the game log / monitor of that cycle shows) and reset.
   CycleFlags flags;
+  CycleFlags shown_flags;
+  CommandSlots slots;
+
+  bool kickedLastCycle() const { return slots.kick_cycles >= 0; }  // fullstate `k`
+  bool tackling() const { return tackle_cycles > 0; }              // see/fullstate `t`
 };
 
 struct GameState {

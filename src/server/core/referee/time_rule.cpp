@@ -1,0 +1,72 @@
+#include "server/core/referee/time_rule.h"
+
+#include "server/core/referee/field_areas.h"
+#include "server/core/simulation.h"
+
+namespace pg::server {
+namespace {
+
+// Modes in which the clock stands still, so no time-based decision can fall due.
+bool clockStopped(PlayMode pm) {
+  switch (pm) {
+    case PlayMode::BeforeKickOff: case PlayMode::TimeOver: case PlayMode::GoalLeft: case PlayMode::GoalRight:
+    case PlayMode::OffsideLeft: case PlayMode::OffsideRight: case PlayMode::IllegalDefenseLeft:
+    case PlayMode::IllegalDefenseRight: case PlayMode::FoulChargeLeft: case PlayMode::FoulChargeRight:
+    case PlayMode::FoulPushLeft: case PlayMode::FoulPushRight: case PlayMode::BackPassLeft:
+    case PlayMode::BackPassRight: case PlayMode::FreeKickFaultLeft: case PlayMode::FreeKickFaultRight:
+    case PlayMode::CatchFaultLeft: case PlayMode::CatchFaultRight:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+void TimeRule::endGame(const char* message) {
+  sim_.announce(message);
+  sim_.changePlayMode(PlayMode::TimeOver);
+}
+
+void TimeRule::analyse() {
+  const GameState& g = sim_.state().game;
+  if (clockStopped(g.play_mode)) return;
+  const ServerParam& sp = sim_.serverParam();
+  const int half = sp.halfTimeCycles();
+  if (half <= 0) return;  // negative half_time: no time limit
+  const int normal_time = half * sp.nr_normal_halfs;
+  const int extra_half = sp.extraHalfTimeCycles();
+  const int maximum_time = normal_time + extra_half * sp.nr_extra_halfs;
+  const bool drawn = g.score[0] == g.score[1];
+
+  if (g.time >= maximum_time) {
+    endGame("time_up");
+    return;
+  }
+  if (g.time >= normal_time) {
+    const int extra_count = (half_time_count_ + 1) - sp.nr_normal_halfs;
+    if (!sim_.teamEnabled(Side::Left) || !sim_.teamEnabled(Side::Right)) {
+      endGame("time_up_without_a_team");
+    } else if (sp.golden_goal && !drawn) {
+      endGame("time_up");
+    } else if (g.time >= normal_time + extra_half * extra_count) {
+      if (extra_count == 0 && !drawn) {
+        endGame("time_up");
+      } else {
+        ++half_time_count_;
+        sim_.announce("time_extended");
+        sim_.callHalfTime(half_time_count_ % 2 == 0 ? Side::Left : Side::Right, half_time_count_);
+        placePlayersInTheirField(sim_);
+      }
+    }
+    return;
+  }
+  if (g.time >= half * (half_time_count_ + 1)) {
+    ++half_time_count_;
+    sim_.announce("half_time");
+    sim_.callHalfTime(half_time_count_ % 2 == 0 ? Side::Left : Side::Right, half_time_count_);
+    placePlayersInTheirField(sim_);
+  }
+}
+
+}  // namespace pg::server
