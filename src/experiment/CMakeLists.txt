@@ -1,0 +1,30 @@
+# The experiments of the paper's Section V: games, learning and evaluation series, Table 1, figures.
+add_library(experiment
+  stats/win_statistics.cpp
+  results/game_record.cpp
+  results/results_file.cpp
+  logs/final_score.cpp
+  logs/episode_log.cpp
+  run/child_process.cpp
+  run/interrupt.cpp
+  run/port_allocator.cpp
+  run/game_runner.cpp
+  util/files.cpp
+  results/merge.cpp
+  series/progress.cpp
+  series/series_settings.cpp
+  series/learning_series.cpp
+  series/evaluation_series.cpp
+  report/table1.cpp
+  report/figures.cpp
+  report/run_report.cpp
+  cli/command_line.cpp
+  cli/run_commands.cpp
+)
+target_include_directories(experiment PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(experiment PUBLIC common Threads::Threads Boost::program_options PRIVATE passgrad_warnings)
+
+# The executable has the library's name too; its file is build/bin/experiment.
+add_executable(experiment_main main.cpp)
+set_target_properties(experiment_main PROPERTIES OUTPUT_NAME experiment)
+target_link_libraries(experiment_main PRIVATE experiment passgrad_warnings)

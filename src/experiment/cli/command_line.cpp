@@ -1,0 +1,357 @@
+#include "experiment/cli/command_line.h"
+
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <cctype>
+#include <sstream>
+
+namespace pg::experiment {
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kUsage =
+    "usage: experiment play|learn|evaluate|table1|report|merge [options]   (experiment COMMAND --help for details)";
+
+struct CommandUsage {
+  const char* name;
+  const char* line;
+};
+
+constexpr CommandUsage kUsages[] = {
+    {"play", "usage: experiment play [--server PATH] [--left NAME] [--right NAME] [--left-policy P] [--right-policy P] "
+             "[--seed S] [--half-time SECONDS] [--out DIR] [more options: --help]"},
+    {"learn", "usage: experiment learn --games 50 --out runs/NAME [--seed S] [--server PATH] [--checkpoints 5,10,30,50]"},
+    {"evaluate", "usage: experiment evaluate --weights DIR|none --games 30 --out DIR [--jobs J] [--seed S]"},
+    {"table1", "usage: experiment table1 --out runs/NAME [--games-learn 50] [--games-eval 30] [--jobs J] "
+               "[--checkpoints 0,5,10,30,50]"},
+    {"report", "usage: experiment report --out runs/NAME [--checkpoints 0,5,10,30,50]"},
+    {"merge", "usage: experiment merge --out FILE [--side-column evaluated_side|learning_side] RESULT.csv..."},
+};
+
+std::string usageOf(const std::string& command) {
+  for (const auto& u : kUsages)
+    if (command == u.name) return u.line;
+  return kUsage;
+}
+
+struct ParseFailure {
+  std::string message;
+};
+
+fs::path absolute(const std::string& path) { return fs::absolute(fs::path(path)).lexically_normal(); }
+
+// Options every game-playing command has, bound into a GameSettings.
+struct GameOptionValues {
+  std::string server, player, root;
+  double half_time = 0.0;
+  long timeout = 0;
+  std::vector<std::string> server_args, player_args;
+  bool keep_text_logs = false;
+  int attempts = 2;
+};
+
+void addGameOptions(po::options_description& d, GameOptionValues& v) {
+  d.add_options()
+      ("server", po::value(&v.server), "server program (default: soccer_server next to experiment; a path to a "
+                                       "real rcssserver works too)")
+      ("player", po::value(&v.player), "player program (default: player next to experiment)")
+      ("root", po::value(&v.root), "project folder the children run in (conf/ is read there)")
+      ("half-time", po::value(&v.half_time), "server::half_time in seconds (default: the server's, 300)")
+      ("timeout", po::value(&v.timeout), "wall-clock limit per game in seconds (default: from half_time)")
+      ("server-arg", po::value(&v.server_args)->composing(), "extra server argument, e.g. server::coach=false")
+      ("player-arg", po::value(&v.player_args)->composing(), "extra argument for every player")
+      ("keep-text-logs", po::bool_switch(&v.keep_text_logs), "keep the .rcl of series games")
+      ("attempts", po::value(&v.attempts), "times a failing game is tried (default 2)");
+}
+
+GameSettings toSettings(const GameOptionValues& v, const InstallPaths& install) {
+  GameSettings s;
+  s.server = v.server.empty() ? install.bin_dir / "soccer_server" : absolute(v.server);
+  s.player = v.player.empty() ? install.bin_dir / "player" : absolute(v.player);
+  s.working_dir = v.root.empty() ? install.root : absolute(v.root);
+  if (v.half_time != 0.0) {
+    if (v.half_time < 0.0) throw ParseFailure{"--half-time must be positive"};
+    s.half_time = v.half_time;
+  }
+  if (v.timeout < 0) throw ParseFailure{"--timeout must not be negative"};
+  if (v.attempts < 1) throw ParseFailure{"--attempts must be at least 1"};
+  s.timeout = std::chrono::seconds(v.timeout);
+  s.server_args = v.server_args;
+  s.player_args = v.player_args;
+  s.keep_text_logs = v.keep_text_logs;
+  s.attempts = v.attempts;
+  return s;
+}
+
+std::vector<int> checkpointsOrFail(const std::string& text) {
+  const auto list = parseCheckpointList(text);
+  if (!list || list->empty()) throw ParseFailure{"--checkpoints needs increasing non-negative numbers like 0,5,10"};
+  return *list;
+}
+
+void requirePositive(int value, const char* option) {
+  if (value < 1) throw ParseFailure{std::string(option) + " must be at least 1"};
+}
+
+struct TeamOptionValues {
+  std::string name, policy, weights, episode_log;
+  double temperature = 0.0, learning_rate = -1.0;
+};
+
+void addTeamOptions(po::options_description& d, TeamOptionValues& v, const std::string& side, const char* name) {
+  d.add_options()
+      ((side).c_str(), po::value(&v.name)->default_value(name), "team name")
+      ((side + "-policy").c_str(), po::value(&v.policy)->default_value("random"), "learn, greedy or random")
+      ((side + "-weights").c_str(), po::value(&v.weights), "weights folder (learn: default OUT/weights_SIDE)")
+      ((side + "-temperature").c_str(), po::value(&v.temperature), "Boltzmann T while learning")
+      ((side + "-learning-rate").c_str(), po::value(&v.learning_rate), "learning rate epsilon")
+      ((side + "-episode-log").c_str(), po::value(&v.episode_log),
+       "episode CSV, {unum} replaced (learn: default OUT/episodes_SIDE/mf_{unum}.csv)");
+}
+
+TeamSetup toTeam(const TeamOptionValues& v, const std::string& side, const fs::path& out) {
+  if (!validTeamName(v.name)) throw ParseFailure{"--" + side + " must be 1-15 letters, digits, '-' or '_'"};
+  if (v.policy != "learn" && v.policy != "greedy" && v.policy != "random")
+    throw ParseFailure{"--" + side + "-policy must be learn, greedy or random"};
+  TeamSetup t;
+  t.name = v.name;
+  t.policy = v.policy;
+  if (!v.weights.empty()) t.weights = absolute(v.weights);
+  if (v.policy == "learn" && !t.weights) t.weights = out / ("weights_" + side);
+  if (v.policy == "greedy" && !t.weights) throw ParseFailure{"--" + side + "-policy greedy needs --" + side + "-weights"};
+  if (v.temperature != 0.0) {
+    if (v.temperature < 0.0) throw ParseFailure{"--" + side + "-temperature must be positive"};
+    t.temperature = v.temperature;
+  }
+  if (v.learning_rate >= 0.0) t.learning_rate = v.learning_rate;
+  if (!v.episode_log.empty())
+    t.episode_log = v.episode_log == "none" ? v.episode_log : absolute(v.episode_log).string();
+  else
+    t.episode_log = v.policy == "learn" ? (out / ("episodes_" + side) / "mf_{unum}.csv").string() : "none";
+  return t;
+}
+
+po::variables_map parse(const std::vector<std::string>& args, const po::options_description& d,
+                        const po::positional_options_description* positional = nullptr) {
+  po::variables_map vm;
+  po::command_line_parser parser(args);
+  parser.options(d);
+  if (positional) parser.positional(*positional);
+  po::store(parser.run(), vm);
+  po::notify(vm);
+  return vm;
+}
+
+std::string helpOf(const std::string& command, const po::options_description& d) {
+  std::ostringstream text;
+  text << usageOf(command) << "\n\n" << d;
+  return text.str();
+}
+
+Command parsePlay(const std::vector<std::string>& args, const InstallPaths& install) {
+  GameOptionValues game;
+  TeamOptionValues left, right;
+  std::uint64_t seed = 1;
+  std::string out = "runs/play", subject = "left";
+  int game_number = 1;
+  po::options_description d("play options");
+  d.add_options()("help", "print this help")("seed", po::value(&seed), "seed of the server and the players")
+      ("out", po::value(&out), "folder of the game's logs and result.csv (default runs/play)")
+      ("game", po::value(&game_number), "game index written to result.csv (for merging)")
+      ("subject", po::value(&subject), "side written as the subject in result.csv: left or right");
+  addTeamOptions(d, left, "left", "PGLeft");
+  addTeamOptions(d, right, "right", "PGRight");
+  addGameOptions(d, game);
+  const auto vm = parse(args, d);
+  if (vm.count("help")) return HelpText{helpOf("play", d)};
+  PlayCommand c;
+  c.game = toSettings(game, install);
+  c.out = absolute(out);
+  c.left = toTeam(left, "left", c.out);
+  c.right = toTeam(right, "right", c.out);
+  if (c.left.name == c.right.name) throw ParseFailure{"the two teams need different names"};
+  c.seed = seed;
+  requirePositive(game_number, "--game");
+  c.game_number = game_number;
+  const auto side = parseSideName(subject);
+  if (!side) throw ParseFailure{"--subject must be left or right"};
+  c.subject_side = *side;
+  return c;
+}
+
+Command parseLearn(const std::vector<std::string>& args, const InstallPaths& install) {
+  GameOptionValues game;
+  LearnCommand c;
+  std::string out, checkpoints = "5,10,30,50";
+  int jobs = 1;
+  po::options_description d("learn options");
+  d.add_options()("help", "print this help")("games", po::value(&c.games)->default_value(50), "learning games")
+      ("out", po::value(&out)->required(), "run folder, e.g. runs/NAME")
+      ("seed", po::value(&c.seed)->default_value(1), "base seed (game k gets seed + k)")
+      ("checkpoints", po::value(&checkpoints), "games after which the weights are kept (default 5,10,30,50)")
+      ("temperature", po::value(&c.temperature)->default_value(10.0), "T while learning")
+      ("learning-rate", po::value(&c.learning_rate)->default_value(0.1), "epsilon")
+      ("jobs", po::value(&jobs), "ignored: learning games run one after another");
+  addGameOptions(d, game);
+  if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("learn", d)};
+  const auto vm = parse(args, d);
+  c.game = toSettings(game, install);
+  c.out = absolute(out);
+  c.checkpoints = checkpointsOrFail(checkpoints);
+  c.jobs_given = vm.count("jobs") > 0;
+  requirePositive(c.games, "--games");
+  if (c.temperature <= 0.0) throw ParseFailure{"--temperature must be positive"};
+  if (c.learning_rate < 0.0) throw ParseFailure{"--learning-rate must not be negative"};
+  return c;
+}
+
+Command parseEvaluate(const std::vector<std::string>& args, const InstallPaths& install) {
+  GameOptionValues game;
+  EvaluateCommand c;
+  std::string out, weights;
+  double temperature = 0.0;
+  po::options_description d("evaluate options");
+  d.add_options()("help", "print this help")
+      ("weights", po::value(&weights)->required(), "weights folder of the evaluated team, or 'none' (random passes)")
+      ("games", po::value(&c.games)->default_value(30), "evaluation games")
+      ("out", po::value(&out)->required(), "folder of eval.csv and the games")
+      ("jobs", po::value(&c.jobs)->default_value(1), "games played at the same time")
+      ("seed", po::value(&c.seed)->default_value(1), "base seed (game k gets seed + 100000 + k)")
+      ("temperature", po::value(&temperature), "greedy temperature (default: the player's, 0.01)");
+  addGameOptions(d, game);
+  if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("evaluate", d)};
+  parse(args, d);
+  c.game = toSettings(game, install);
+  c.out = absolute(out);
+  if (weights != "none") c.weights = absolute(weights);
+  if (temperature < 0.0) throw ParseFailure{"--temperature must be positive"};
+  if (temperature > 0.0) c.temperature = temperature;
+  requirePositive(c.games, "--games");
+  requirePositive(c.jobs, "--jobs");
+  return c;
+}
+
+Command parseTable1(const std::vector<std::string>& args, const InstallPaths& install) {
+  GameOptionValues game;
+  Table1Command c;
+  std::string out, checkpoints = "0,5,10,30,50";
+  double temperature = 0.0;
+  po::options_description d("table1 options");
+  d.add_options()("help", "print this help")("out", po::value(&out)->required(), "run folder, e.g. runs/NAME")
+      ("games-learn", po::value(&c.games_learn)->default_value(50), "learning games")
+      ("games-eval", po::value(&c.games_eval)->default_value(30), "evaluation games per checkpoint")
+      ("jobs", po::value(&c.jobs)->default_value(1), "evaluation games played at the same time")
+      ("seed", po::value(&c.seed)->default_value(1), "base seed")
+      ("checkpoints", po::value(&checkpoints), "N values to evaluate (default 0,5,10,30,50)")
+      ("eval-temperature", po::value(&temperature), "greedy temperature (default: the player's, 0.01)");
+  addGameOptions(d, game);
+  if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("table1", d)};
+  parse(args, d);
+  c.game = toSettings(game, install);
+  c.out = absolute(out);
+  c.checkpoints = checkpointsOrFail(checkpoints);
+  requirePositive(c.games_learn, "--games-learn");
+  requirePositive(c.games_eval, "--games-eval");
+  requirePositive(c.jobs, "--jobs");
+  if (c.checkpoints.back() > c.games_learn)
+    throw ParseFailure{"--checkpoints must not exceed --games-learn (" + std::to_string(c.games_learn) + ")"};
+  if (temperature < 0.0) throw ParseFailure{"--eval-temperature must be positive"};
+  if (temperature > 0.0) c.eval_temperature = temperature;
+  return c;
+}
+
+Command parseReport(const std::vector<std::string>& args) {
+  ReportCommand c;
+  std::string out, checkpoints = "0,5,10,30,50";
+  po::options_description d("report options");
+  d.add_options()("help", "print this help")("out", po::value(&out)->required(), "run folder")
+      ("checkpoints", po::value(&checkpoints), "N values (default 0,5,10,30,50)");
+  if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("report", d)};
+  parse(args, d);
+  c.out = absolute(out);
+  c.checkpoints = checkpointsOrFail(checkpoints);
+  return c;
+}
+
+Command parseMerge(const std::vector<std::string>& args) {
+  MergeCommand c;
+  std::string out;
+  std::vector<std::string> inputs;
+  po::options_description d("merge options");
+  d.add_options()("help", "print this help")("out", po::value(&out)->required(), "merged CSV")
+      ("side-column", po::value(&c.side_column)->default_value("evaluated_side"),
+       "header name of the subject column (evaluated_side for eval.csv, learning_side for learn.csv)")
+      ("input", po::value(&inputs), "result CSVs");
+  po::positional_options_description positional;
+  positional.add("input", -1);
+  if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("merge", d)};
+  parse(args, d, &positional);
+  if (inputs.empty()) throw ParseFailure{"merge needs at least one input CSV"};
+  if (c.side_column != "evaluated_side" && c.side_column != "learning_side")
+    throw ParseFailure{"--side-column must be evaluated_side or learning_side"};
+  c.out = absolute(out);
+  for (const auto& input : inputs) c.inputs.push_back(absolute(input));
+  return c;
+}
+
+}  // namespace
+
+InstallPaths locateInstall() {
+  InstallPaths paths;
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  paths.bin_dir = error ? fs::current_path() : exe.parent_path();
+  // build/bin/experiment -> the project root two levels up, recognised by its conf/ folder.
+  const fs::path guess = paths.bin_dir.parent_path().parent_path();
+  paths.root = fs::is_directory(guess / "conf") ? guess : fs::current_path();
+  return paths;
+}
+
+std::optional<std::vector<int>> parseCheckpointList(const std::string& text) {
+  std::vector<int> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t comma = text.find(',', start);
+    if (comma == std::string::npos) comma = text.size();
+    const std::string item = text.substr(start, comma - start);
+    if (item.empty() || item.size() > 6 || !std::all_of(item.begin(), item.end(), [](unsigned char ch) {
+          return std::isdigit(ch);
+        }))
+      return std::nullopt;
+    const int value = std::stoi(item);
+    if (!values.empty() && value <= values.back()) return std::nullopt;
+    values.push_back(value);
+    start = comma + 1;
+  }
+  return values;
+}
+
+bool validTeamName(const std::string& name) {
+  if (name.empty() || name.size() > 15) return false;
+  return std::all_of(name.begin(), name.end(),
+                     [](unsigned char ch) { return std::isalnum(ch) || ch == '-' || ch == '_'; });
+}
+
+Command parseCommandLine(const std::vector<std::string>& args, const InstallPaths& install) {
+  if (args.empty()) return UsageError{"no command given", kUsage};
+  const std::string command = args.front();
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  try {
+    if (command == "play") return parsePlay(rest, install);
+    if (command == "learn") return parseLearn(rest, install);
+    if (command == "evaluate") return parseEvaluate(rest, install);
+    if (command == "table1") return parseTable1(rest, install);
+    if (command == "report") return parseReport(rest);
+    if (command == "merge") return parseMerge(rest);
+    if (command == "--help" || command == "help" || command == "-h") return HelpText{kUsage};
+    return UsageError{"unknown command '" + command + "'", kUsage};
+  } catch (const po::error& e) {
+    return UsageError{e.what(), usageOf(command)};
+  } catch (const ParseFailure& e) {
+    return UsageError{e.message, usageOf(command)};
+  }
+}
+
+}  // namespace pg::experiment

@@ -1,0 +1,96 @@
+#pragma once
+// The experiment program's command line: one subcommand and its options, parsed into plain structs.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "experiment/run/game_runner.h"
+#include "experiment/series/series_settings.h"
+
+namespace pg::experiment {
+
+struct PlayCommand {
+  GameSettings game;
+  TeamSetup left;
+  TeamSetup right;
+  std::uint64_t seed = 1;
+  std::filesystem::path out;
+  int game_number = 1;            // the row's game index in out/result.csv (for merging cluster games)
+  Side subject_side = Side::Left; // the row's subject side
+};
+
+struct LearnCommand {
+  GameSettings game;
+  std::filesystem::path out;
+  int games = 50;
+  std::uint64_t seed = 1;
+  std::vector<int> checkpoints = {5, 10, 30, 50};
+  double temperature = 10.0;
+  double learning_rate = 0.1;
+  bool jobs_given = false;
+};
+
+struct EvaluateCommand {
+  GameSettings game;
+  std::optional<std::filesystem::path> weights;  // none: random-pass team
+  std::filesystem::path out;
+  int games = 30;
+  int jobs = 1;
+  std::uint64_t seed = 1;
+  std::optional<double> temperature;
+};
+
+struct Table1Command {
+  GameSettings game;
+  std::filesystem::path out;
+  int games_learn = 50;
+  int games_eval = 30;
+  int jobs = 1;
+  std::uint64_t seed = 1;
+  std::vector<int> checkpoints = {0, 5, 10, 30, 50};
+  std::optional<double> eval_temperature;
+};
+
+struct ReportCommand {
+  std::filesystem::path out;
+  std::vector<int> checkpoints = {0, 5, 10, 30, 50};
+};
+
+struct MergeCommand {
+  std::filesystem::path out;
+  std::string side_column = "evaluated_side";
+  std::vector<std::filesystem::path> inputs;
+};
+
+struct HelpText {
+  std::string text;
+};
+
+struct UsageError {
+  std::string message;
+  std::string usage;
+};
+
+using Command = std::variant<PlayCommand, LearnCommand, EvaluateCommand, Table1Command, ReportCommand, MergeCommand,
+                             HelpText, UsageError>;
+
+// Where the binaries and conf/ are found when no option says otherwise.
+struct InstallPaths {
+  std::filesystem::path bin_dir;  // the folder of the experiment executable
+  std::filesystem::path root;     // the project root (has conf/), else the current folder
+};
+InstallPaths locateInstall();
+
+// args excludes argv[0]. Relative paths come back absolute (the children run in the project root).
+Command parseCommandLine(const std::vector<std::string>& args, const InstallPaths& install);
+
+// "0,5,10" -> {0, 5, 10}; nullopt unless non-negative and strictly increasing.
+std::optional<std::vector<int>> parseCheckpointList(const std::string& text);
+
+// 1-15 characters of letters, digits, '-', '_' (what both servers and our player accept).
+bool validTeamName(const std::string& name);
+
+}  // namespace pg::experiment

@@ -1,0 +1,212 @@
+#include "experiment/cli/run_commands.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <iostream>
+
+#include "experiment/report/run_report.h"
+#include "experiment/results/merge.h"
+#include "experiment/results/results_file.h"
+#include "experiment/run/interrupt.h"
+#include "experiment/series/evaluation_series.h"
+#include "experiment/series/learning_series.h"
+
+namespace pg::experiment {
+namespace fs = std::filesystem;
+namespace {
+
+// One series command per run folder at a time: a second one would fight over the same files.
+class RunFolderLock {
+ public:
+  explicit RunFolderLock(const fs::path& folder) {
+    fs::create_directories(folder);
+    const fs::path file = folder / ".experiment.lock";
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX | LOCK_NB) != 0)
+      throw std::runtime_error("another experiment is running in " + folder.string() + " (" + file.string() + ")");
+  }
+  ~RunFolderLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  RunFolderLock(const RunFolderLock&) = delete;
+  RunFolderLock& operator=(const RunFolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+void requireProgram(const fs::path& program, const char* what) {
+  if (::access(program.c_str(), X_OK) != 0)
+    throw std::runtime_error(std::string(what) + " " + program.string() + " is missing or not executable");
+}
+
+void requirePrograms(const GameSettings& game) {
+  requireProgram(game.server, "server");
+  requireProgram(game.player, "player");
+}
+
+PortAllocator makePorts() { return PortAllocator(defaultFirstPort(), 60000); }
+
+int play(const PlayCommand& c, std::ostream& out, std::ostream& log) {
+  requirePrograms(c.game);
+  GameSpec spec;
+  spec.server = c.game.server;
+  spec.player = c.game.player;
+  spec.working_dir = c.game.working_dir;
+  spec.left = c.left;
+  spec.right = c.right;
+  for (TeamSetup* team : {&spec.left, &spec.right}) {
+    team->extra_args.insert(team->extra_args.end(), c.game.player_args.begin(), c.game.player_args.end());
+    team->extra_args.insert(team->extra_args.end(), {"--log-dir", c.out.string()});
+  }
+  spec.seed = c.seed;
+  spec.half_time = c.game.half_time;
+  spec.out_dir = c.out;
+  spec.timeout = c.game.timeout;
+  spec.extra_server_args = c.game.server_args;
+  PortAllocator ports = makePorts();
+  const GameOutcome outcome = playGame(spec, ports, [] { return InterruptFlag::raised(); });
+  const FinalScore& s = outcome.score;
+  out << s.left_team << ' ' << s.left_score << " - " << s.right_score << ' ' << s.right_team << std::endl;
+  GameRecord record;
+  record.game = c.game_number;
+  record.subject_side = c.subject_side;
+  record.left_team = s.left_team;
+  record.right_team = s.right_team;
+  record.left_score = s.left_score;
+  record.right_score = s.right_score;
+  record.cycles = s.cycle;
+  record.wall_seconds = outcome.wall_seconds;
+  record.seed = c.seed;
+  writeResults(c.out / "result.csv", evaluationCsvHeader(), {record});
+  log << "play: score from the " << outcome.score_source << ", " << s.cycle << " cycles, "
+      << static_cast<long>(outcome.wall_seconds) << " s";
+  if (outcome.rcg) log << ", game log " << outcome.rcg->string();
+  log << ", result row " << (c.out / "result.csv").string() << "\n";
+  return 0;
+}
+
+LearningConfig learningConfig(const fs::path& out, int games, std::uint64_t seed, std::vector<int> checkpoints,
+                              const GameSettings& game) {
+  LearningConfig config;
+  config.out = out;
+  config.games = games;
+  config.seed = seed;
+  config.checkpoints = std::move(checkpoints);
+  config.game = game;
+  return config;
+}
+
+int learn(const LearnCommand& c, std::ostream& log) {
+  requirePrograms(c.game);
+  const RunFolderLock lock(c.out);
+  if (c.jobs_given) log << "learn: --jobs is ignored, learning games run one after another\n";
+  LearningConfig config = learningConfig(c.out, c.games, c.seed, c.checkpoints, c.game);
+  config.temperature = c.temperature;
+  config.learning_rate = c.learning_rate;
+  PortAllocator ports = makePorts();
+  const auto records = runLearning(config, ports, log);
+  const SeriesSummary s = summarize(records);
+  log << "learn: " << s.games << " games, learning team " << formatWdl(s) << " goals " << formatGoals(s) << "; "
+      << LearningLayout(c.out).results().string() << "\n";
+  return 0;
+}
+
+EvaluationConfig evaluationConfig(const EvaluateCommand& c) {
+  EvaluationConfig config;
+  config.out = c.out;
+  config.weights = c.weights;
+  config.games = c.games;
+  config.jobs = c.jobs;
+  config.seed = c.seed;
+  config.temperature = c.temperature;
+  config.game = c.game;
+  return config;
+}
+
+int evaluate(const EvaluateCommand& c, std::ostream& log) {
+  requirePrograms(c.game);
+  const RunFolderLock lock(c.out);
+  PortAllocator ports = makePorts();
+  const auto records = runEvaluation(evaluationConfig(c), ports, log);
+  const SeriesSummary s = summarize(records);
+  log << "evaluate: " << s.games << " games, evaluated team " << formatWdl(s) << " goals " << formatGoals(s) << "; "
+      << evaluationResults(c.out).string() << "\n";
+  return 0;
+}
+
+int table1(const Table1Command& c, std::ostream& log) {
+  requirePrograms(c.game);
+  const RunFolderLock lock(c.out);
+  PortAllocator ports = makePorts();
+  std::vector<int> learn_checkpoints;
+  std::copy_if(c.checkpoints.begin(), c.checkpoints.end(), std::back_inserter(learn_checkpoints),
+               [](int n) { return n > 0; });
+  log << "table1: learning, " << c.games_learn << " games\n";
+  runLearning(learningConfig(c.out, c.games_learn, c.seed, learn_checkpoints, c.game), ports, log);
+  for (const int n : c.checkpoints) {
+    log << "table1: evaluation of N = " << n << ", " << c.games_eval << " games\n";
+    EvaluateCommand e;
+    e.game = c.game;
+    if (n > 0) e.weights = LearningLayout(c.out).checkpoint(n);
+    e.out = evaluationFolder(c.out, n);
+    e.games = c.games_eval;
+    e.jobs = c.jobs;
+    e.seed = c.seed;
+    e.temperature = c.eval_temperature;
+    runEvaluation(evaluationConfig(e), ports, log);
+  }
+  for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "table1: wrote " << file.string() << "\n";
+  return 0;
+}
+
+int report(const ReportCommand& c, std::ostream& log) {
+  for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "report: wrote " << file.string() << "\n";
+  return 0;
+}
+
+int merge(const MergeCommand& c, std::ostream& log) {
+  const std::string header = csvHeader(c.side_column);
+  const auto rows = mergeResults(c.inputs, header);
+  writeResults(c.out, header, rows);
+  log << "merge: " << rows.size() << " games from " << c.inputs.size() << " files into " << c.out.string() << "\n";
+  return 0;
+}
+
+struct Dispatch {
+  std::ostream& out;
+  std::ostream& log;
+  int operator()(const PlayCommand& c) const { return play(c, out, log); }
+  int operator()(const LearnCommand& c) const { return learn(c, log); }
+  int operator()(const EvaluateCommand& c) const { return evaluate(c, log); }
+  int operator()(const Table1Command& c) const { return table1(c, log); }
+  int operator()(const ReportCommand& c) const { return report(c, log); }
+  int operator()(const MergeCommand& c) const { return merge(c, log); }
+  int operator()(const HelpText& h) const {
+    out << h.text << "\n";
+    return 0;
+  }
+  int operator()(const UsageError& e) const {
+    log << "experiment: " << e.message << "\n" << e.usage << "\n";
+    return 2;
+  }
+};
+
+}  // namespace
+
+int runCommand(const Command& command, std::ostream& out, std::ostream& log) {
+  try {
+    return std::visit(Dispatch{out, log}, command);
+  } catch (const GameInterrupted&) {
+    log << "experiment: interrupted; every game process was stopped. Run the same command again to continue.\n";
+    return 130;
+  } catch (const std::exception& e) {
+    log << "experiment: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace pg::experiment

@@ -1,0 +1,58 @@
+#include "experiment/report/run_report.h"
+
+#include <map>
+#include <sstream>
+
+#include "experiment/report/figures.h"
+#include "experiment/report/table1.h"
+#include "experiment/results/results_file.h"
+#include "experiment/series/evaluation_series.h"
+#include "experiment/series/learning_series.h"
+#include "experiment/util/files.h"
+
+namespace pg::experiment {
+namespace fs = std::filesystem;
+
+fs::path evaluationFolder(const fs::path& run, int n) { return run / "eval" / std::to_string(n); }
+
+std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>& checkpoints, std::ostream& log) {
+  std::map<int, std::vector<GameRecord>> by_n;
+  std::vector<std::string> notes;
+  for (const int n : checkpoints) {
+    const fs::path csv = evaluationResults(evaluationFolder(run, n));
+    const auto loaded = loadResults(csv, evaluationCsvHeader());
+    if (loaded.records.empty()) notes.push_back("no evaluation games yet for N = " + std::to_string(n));
+    by_n[n] = loaded.records;
+  }
+  const auto rows = buildTable1(by_n);
+  const auto learned = loadResults(LearningLayout(run).results(), learningCsvHeader());
+
+  std::vector<fs::path> written;
+  const fs::path fig2 = run / "fig2.png";
+  const fs::path fig3 = run / "fig3.png";
+  const FigureResult figures = drawLearningFigures(LearningLayout(run).episodes(), run / "figures", fig2, fig3);
+  notes.insert(notes.end(), figures.notes.begin(), figures.notes.end());
+
+  std::ostringstream md;
+  md << "# Table 1: evaluation after N learning games\n\n"
+     << "Learning games played: " << learned.records.size() << " (" << (run / "learn.csv").string() << ").\n"
+     << "Each row: the team with the weights after N learning games and a low temperature against the random-pass "
+        "team (N = 0: random-pass against random-pass), sides alternating. W-D-L and goals are the evaluated "
+        "team's. The interval is the 95 % Wilson score interval of the win rate; p is the exact one-sided binomial "
+        "probability of at least that many wins if each game were won at our N = 0 win rate.\n\n"
+     << table1Markdown(rows) << "\n"
+     << "Figures: fig2.png (r50 per midfielder), fig3.png (w1..w5 of midfielder 8); data in figures/.\n";
+  if (!notes.empty()) {
+    md << "\nNotes:\n";
+    for (const auto& note : notes) md << "- " << note << "\n";
+  }
+  writeFileAtomically(run / "table1.md", md.str());
+  writeFileAtomically(run / "table1.csv", table1Csv(rows));
+  written.push_back(run / "table1.md");
+  written.push_back(run / "table1.csv");
+  written.insert(written.end(), figures.written.begin(), figures.written.end());
+  for (const auto& note : notes) log << "report: " << note << "\n";
+  return written;
+}
+
+}  // namespace pg::experiment

@@ -1,0 +1,152 @@
+#include "experiment/run/child_process.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+extern char** environ;
+
+namespace pg::experiment {
+namespace {
+
+int decodeStatus(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
+// Everything the child needs is prepared before fork: after it only async-signal-safe calls happen.
+struct PreparedExec {
+  std::string working_dir;
+  std::vector<std::string> arg_storage;
+  std::vector<std::string> env_storage;
+  std::vector<char*> argv;
+  std::vector<char*> envp;
+};
+
+PreparedExec prepare(const LaunchSpec& spec) {
+  PreparedExec p;
+  p.working_dir = spec.working_dir.string();
+  p.arg_storage.push_back(spec.program.string());
+  p.arg_storage.insert(p.arg_storage.end(), spec.args.begin(), spec.args.end());
+  for (char** e = environ; e && *e; ++e) {
+    const std::string entry(*e);
+    bool overridden = false;
+    for (const auto& [name, value] : spec.env) overridden = overridden || entry.rfind(name + "=", 0) == 0;
+    if (!overridden) p.env_storage.push_back(entry);
+  }
+  for (const auto& [name, value] : spec.env) p.env_storage.push_back(name + "=" + value);
+  for (auto& a : p.arg_storage) p.argv.push_back(a.data());
+  p.argv.push_back(nullptr);
+  for (auto& e : p.env_storage) p.envp.push_back(e.data());
+  p.envp.push_back(nullptr);
+  return p;
+}
+
+[[noreturn]] void childAfterFork(const PreparedExec& p, int output_fd, int error_pipe, pid_t parent) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
+  ::setpgid(0, 0);
+  if (!p.working_dir.empty() && ::chdir(p.working_dir.c_str()) != 0) {
+    const int error = errno;
+    [[maybe_unused]] const ssize_t ignored = ::write(error_pipe, &error, sizeof error);
+    ::_exit(127);
+  }
+  const int null_fd = ::open("/dev/null", O_RDONLY);
+  if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
+  ::dup2(output_fd, STDOUT_FILENO);
+  ::dup2(output_fd, STDERR_FILENO);
+  // Signals the parent ignores stay ignored across exec; give the child the defaults back.
+  ::signal(SIGINT, SIG_DFL);
+  ::signal(SIGTERM, SIG_DFL);
+  ::signal(SIGPIPE, SIG_DFL);
+  ::execve(p.argv[0], p.argv.data(), p.envp.data());
+  const int error = errno;
+  [[maybe_unused]] const ssize_t ignored = ::write(error_pipe, &error, sizeof error);
+  ::_exit(127);
+}
+
+}  // namespace
+
+ChildProcess::ChildProcess(const LaunchSpec& spec) {
+  const PreparedExec prepared = prepare(spec);
+  const int output_fd = ::open(spec.output.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (output_fd < 0) throw std::runtime_error(spec.output.string() + ": " + std::strerror(errno));
+  int error_pipe[2];
+  if (::pipe2(error_pipe, O_CLOEXEC) != 0) {
+    ::close(output_fd);
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  }
+  const pid_t parent = ::getpid();
+  pid_ = ::fork();
+  if (pid_ == 0) childAfterFork(prepared, output_fd, error_pipe[1], parent);
+  const int fork_error = errno;
+  ::close(output_fd);
+  ::close(error_pipe[1]);
+  if (pid_ < 0) {
+    ::close(error_pipe[0]);
+    throw std::runtime_error(std::string("fork: ") + std::strerror(fork_error));
+  }
+  // Also set the group from here, so a signal sent right after the constructor reaches the group.
+  ::setpgid(pid_, pid_);
+  int exec_error = 0;
+  ssize_t n = 0;
+  do {
+    n = ::read(error_pipe[0], &exec_error, sizeof exec_error);
+  } while (n < 0 && errno == EINTR);
+  ::close(error_pipe[0]);
+  if (n == static_cast<ssize_t>(sizeof exec_error)) {
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    throw std::runtime_error("cannot run " + spec.program.string() + ": " + std::strerror(exec_error));
+  }
+}
+
+ChildProcess::ChildProcess(ChildProcess&& other) noexcept : pid_(other.pid_), exit_code_(other.exit_code_) {
+  other.pid_ = -1;
+}
+
+ChildProcess::~ChildProcess() {
+  if (pid_ > 0 && running()) stop(std::chrono::milliseconds(500));
+}
+
+bool ChildProcess::running() {
+  if (pid_ <= 0 || exit_code_) return false;
+  int status = 0;
+  const pid_t r = ::waitpid(pid_, &status, WNOHANG);
+  if (r == pid_) {
+    exit_code_ = decodeStatus(status);
+    return false;
+  }
+  return r == 0;
+}
+
+void ChildProcess::signalGroup(int signal_number) const {
+  if (pid_ > 0) ::kill(-pid_, signal_number);
+}
+
+void ChildProcess::stop(std::chrono::milliseconds grace) {
+  if (pid_ <= 0) return;
+  if (running()) {
+    signalGroup(SIGTERM);
+    const auto deadline = std::chrono::steady_clock::now() + grace;
+    while (running() && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  // The group may hold grandchildren even after the leader exited.
+  signalGroup(SIGKILL);
+  if (!exit_code_) {
+    int status = 0;
+    if (::waitpid(pid_, &status, 0) == pid_) exit_code_ = decodeStatus(status);
+  }
+}
+
+}  // namespace pg::experiment

@@ -1,0 +1,224 @@
+#include "experiment/run/game_runner.h"
+
+#include <sstream>
+#include <thread>
+
+#include "experiment/run/child_process.h"
+#include "experiment/util/files.h"
+
+namespace pg::experiment {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+constexpr int kPlayersPerTeam = 11;
+// The server hands out uniform numbers in connection order, and the first team to connect plays on
+// the left: the goalie must be in before its team mates, the left team before the right one.
+constexpr milliseconds kAfterGoalie{400};
+constexpr milliseconds kBetweenPlayers{40};
+constexpr milliseconds kBetweenTeams{400};
+constexpr milliseconds kServerStartLimit{10000};
+constexpr milliseconds kPollInterval{100};
+// Players save their weights when the game ends; give them time to do so before stopping them.
+constexpr milliseconds kPlayerExitGrace{15000};
+// A server left alone with no player (all crashed) cannot finish a game in synch mode.
+constexpr milliseconds kNoPlayersLimit{20000};
+
+std::string number(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+std::string boolText(bool value) { return value ? "true" : "false"; }
+
+std::uint64_t playerSeed(std::uint64_t game_seed, bool right_team, int index) {
+  return (game_seed * 100 + (right_team ? 50 : 0) + static_cast<std::uint64_t>(index) + 1) % 2147483647u;
+}
+
+class Game {
+ public:
+  Game(const GameSpec& spec, const PortLease& ports, const std::function<bool()>& should_stop)
+      : spec_(spec), ports_(ports), should_stop_(should_stop) {}
+
+  GameOutcome play() {
+    const auto started = Clock::now();
+    deadline_ = started + effectiveTimeout(spec_);
+    startServer();
+    startTeam(spec_.left, false, spec_.out_dir / "left_players.log");
+    pause(kBetweenTeams);
+    startTeam(spec_.right, true, spec_.out_dir / "right_players.log");
+    waitForServer();
+    GameOutcome outcome;
+    outcome.players_killed = stopPlayers();
+    // Stopped while the players were saving: their weights may be incomplete, so the game does not count.
+    if (should_stop_ && should_stop_()) throw GameInterrupted("interrupted");
+    outcome.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    readScore(outcome);
+    return outcome;
+  }
+
+  ~Game() {
+    for (auto& p : players_) p.stop(milliseconds(300));
+    if (server_) server_->stop(milliseconds(1000));
+  }
+
+ private:
+  void checkStop() {
+    if (should_stop_ && should_stop_()) throw GameInterrupted("interrupted");
+    if (Clock::now() > deadline_)
+      throw GameError("timeout: the game did not end within " + std::to_string(effectiveTimeout(spec_).count()) + " s");
+  }
+
+  void pause(milliseconds duration) {
+    const auto until = Clock::now() + duration;
+    while (Clock::now() < until) {
+      checkStop();
+      std::this_thread::sleep_for(std::min(milliseconds(20), duration));
+    }
+  }
+
+  void startServer() {
+    LaunchSpec launch{spec_.server, serverArguments(spec_, ports_), spec_.out_dir / "server.log", {}, spec_.working_dir};
+    // A real rcssserver creates its configuration files in RCSS_CONF_DIR: keep them out of $HOME.
+    if (!isOwnServer(spec_.server)) {
+      const auto conf = spec_.out_dir / "rcssserver-conf";
+      std::filesystem::create_directories(conf);
+      launch.env.emplace_back("RCSS_CONF_DIR", conf.string());
+    }
+    server_.emplace(launch);
+    const auto limit = Clock::now() + kServerStartLimit;
+    while (udpPortFree(ports_.playerPort())) {
+      if (!server_->running())
+        throw GameError("the server exited at start-up (code " + std::to_string(server_->exitCode().value_or(-1)) +
+                        "), see " + (spec_.out_dir / "server.log").string());
+      if (Clock::now() > limit) throw GameError("the server did not open its port within 10 s");
+      pause(milliseconds(20));
+    }
+  }
+
+  void startTeam(const TeamSetup& team, bool right_team, const std::filesystem::path& log) {
+    for (int index = 0; index < kPlayersPerTeam; ++index) {
+      const auto args = playerArguments(team, ports_.playerPort(), index, playerSeed(spec_.seed, right_team, index));
+      players_.emplace_back(LaunchSpec{spec_.player, args, log, {}, spec_.working_dir});
+      pause(index == 0 ? kAfterGoalie : kBetweenPlayers);
+    }
+  }
+
+  bool anyPlayerRunning() {
+    bool any = false;
+    for (auto& p : players_) any = p.running() || any;
+    return any;
+  }
+
+  void waitForServer() {
+    std::optional<Clock::time_point> players_gone_since;
+    while (server_->running()) {
+      checkStop();
+      if (!anyPlayerRunning()) {
+        if (!players_gone_since) players_gone_since = Clock::now();
+        if (Clock::now() - *players_gone_since > kNoPlayersLimit)
+          throw GameError("every player exited but the server kept running");
+      }
+      std::this_thread::sleep_for(kPollInterval);
+    }
+  }
+
+  int stopPlayers() {
+    const auto limit = Clock::now() + kPlayerExitGrace;
+    while (anyPlayerRunning() && Clock::now() < limit) {
+      if (should_stop_ && should_stop_()) break;
+      std::this_thread::sleep_for(kPollInterval);
+    }
+    int killed = 0;
+    for (auto& p : players_) {
+      if (p.running()) ++killed;
+      p.stop();
+    }
+    return killed;
+  }
+
+  void readScore(GameOutcome& outcome) {
+    outcome.rcg = findGameLog(spec_.out_dir);
+    if (outcome.rcg) {
+      if (auto score = readFinalScoreFromRcg(*outcome.rcg)) {
+        outcome.score = *score;
+        outcome.score_source = "rcg";
+        return;
+      }
+    }
+    if (auto score = findResultLine(readTextFile(spec_.out_dir / "server.log"))) {
+      outcome.score = *score;
+      outcome.score_source = "RESULT line";
+      return;
+    }
+    throw GameError("no final score: no .rcg with a (team ...) record and no RESULT line in " +
+                    (spec_.out_dir / "server.log").string());
+  }
+
+  const GameSpec& spec_;
+  const PortLease& ports_;
+  const std::function<bool()>& should_stop_;
+  Clock::time_point deadline_{};
+  std::optional<ChildProcess> server_;
+  std::vector<ChildProcess> players_;
+};
+
+}  // namespace
+
+bool isOwnServer(const std::filesystem::path& server) { return server.filename() == "soccer_server"; }
+
+std::vector<std::string> serverArguments(const GameSpec& spec, const PortLease& ports) {
+  const std::string dir = spec.out_dir.string();
+  std::vector<std::string> args = {
+      "server::port=" + std::to_string(ports.playerPort()),
+      "server::coach_port=" + std::to_string(ports.coachPort()),
+      "server::olcoach_port=" + std::to_string(ports.onlineCoachPort()),
+      "server::synch_mode=" + boolText(true),
+      "server::auto_mode=" + boolText(true),
+      "server::nr_extra_halfs=0",
+      "server::penalty_shoot_outs=" + boolText(false),
+      "server::game_logging=" + boolText(true),
+      "server::game_log_dir=" + dir,
+      "server::text_log_dir=" + dir,
+      "player::random_seed=" + std::to_string(spec.seed),
+  };
+  if (spec.half_time) args.push_back("server::half_time=" + number(*spec.half_time));
+  if (isOwnServer(spec.server)) {
+    args.push_back("--seed");
+    args.push_back(std::to_string(spec.seed));
+  }
+  args.insert(args.end(), spec.extra_server_args.begin(), spec.extra_server_args.end());
+  return args;
+}
+
+std::vector<std::string> playerArguments(const TeamSetup& team, int port, int index, std::uint64_t seed) {
+  std::vector<std::string> args = {"--host", "127.0.0.1", "--port", std::to_string(port), "--team", team.name};
+  if (index == 0) args.push_back("--goalie");
+  args.insert(args.end(), {"--seed", std::to_string(seed)});
+  if (!team.policy.empty()) args.insert(args.end(), {"--policy", team.policy});
+  if (team.weights) args.insert(args.end(), {"--weights", team.weights->string()});
+  if (team.temperature) args.insert(args.end(), {"--temperature", number(*team.temperature)});
+  if (team.learning_rate) args.insert(args.end(), {"--learning-rate", number(*team.learning_rate)});
+  if (team.episode_log) args.insert(args.end(), {"--episode-log", *team.episode_log});
+  args.insert(args.end(), team.extra_args.begin(), team.extra_args.end());
+  return args;
+}
+
+std::chrono::seconds effectiveTimeout(const GameSpec& spec) {
+  if (spec.timeout.count() > 0) return spec.timeout;
+  // Two halves of half_time seconds, 10 cycles a second; allow 0.2 s of wall time per cycle.
+  const double cycles = 2.0 * spec.half_time.value_or(300.0) * 10.0;
+  return std::chrono::seconds(120 + static_cast<long>(cycles * 0.2));
+}
+
+GameOutcome playGame(const GameSpec& spec, PortAllocator& ports, const std::function<bool()>& should_stop) {
+  std::filesystem::create_directories(spec.out_dir);
+  const PortLease lease = ports.acquire();
+  Game game(spec, lease, should_stop);
+  return game.play();
+}
+
+}  // namespace pg::experiment

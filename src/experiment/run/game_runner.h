@@ -1,0 +1,73 @@
+#pragma once
+// Plays one game: a server, the left team, the right team, waits for the end and reads the score.
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "experiment/logs/final_score.h"
+#include "experiment/run/port_allocator.h"
+
+namespace pg::experiment {
+
+struct TeamSetup {
+  std::string name;
+  std::string policy;  // learn | greedy | random; empty: the player's default
+  std::optional<std::filesystem::path> weights;
+  std::optional<double> temperature;
+  std::optional<double> learning_rate;
+  // Passed to every player as --episode-log; the player names its own file from it.
+  std::optional<std::string> episode_log;
+  std::vector<std::string> extra_args;  // appended to every player's command line
+};
+
+struct GameSpec {
+  std::filesystem::path server;  // build/bin/soccer_server or a real rcssserver
+  std::filesystem::path player;  // build/bin/player
+  std::filesystem::path working_dir;  // the children's folder: the project root, where conf/ lies
+  TeamSetup left;
+  TeamSetup right;
+  std::uint64_t seed = 1;
+  std::optional<double> half_time;     // seconds (server::half_time)
+  std::filesystem::path out_dir;       // logs of this game: .rcg, .rcl, server.log, players
+  std::chrono::seconds timeout{0};     // 0: derived from half_time
+  std::vector<std::string> extra_server_args;
+};
+
+struct GameOutcome {
+  FinalScore score;
+  double wall_seconds = 0.0;
+  std::optional<std::filesystem::path> rcg;
+  std::string score_source;  // "rcg" or "RESULT line"
+  int players_killed = 0;    // players that had not exited by themselves after the server ended
+};
+
+class GameError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class GameInterrupted : public GameError {
+ public:
+  using GameError::GameError;
+};
+
+// True for our own server, which takes --seed; a real rcssserver gets the server:: options only.
+bool isOwnServer(const std::filesystem::path& server);
+
+// The server's command line (without the program) for a game on the given ports.
+std::vector<std::string> serverArguments(const GameSpec& spec, const PortLease& ports);
+// One player's command line (without the program). index 0 is the goalie.
+std::vector<std::string> playerArguments(const TeamSetup& team, int port, int index, std::uint64_t seed);
+
+std::chrono::seconds effectiveTimeout(const GameSpec& spec);
+
+// Plays the game; throws GameError (no score, timeout, a child that cannot start) or GameInterrupted
+// (should_stop() became true). Every child is stopped before it returns or throws.
+GameOutcome playGame(const GameSpec& spec, PortAllocator& ports, const std::function<bool()>& should_stop);
+
+}  // namespace pg::experiment

@@ -1,0 +1,109 @@
+#include "experiment/series/evaluation_series.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "experiment/run/interrupt.h"
+#include "experiment/series/progress.h"
+#include "experiment/util/files.h"
+
+namespace pg::experiment {
+namespace fs = std::filesystem;
+
+std::string evaluationCsvHeader() { return csvHeader("evaluated_side"); }
+
+TeamSetup randomPassTeam() {
+  return TeamSetup{kRandomTeam, "random", std::nullopt, std::nullopt, std::nullopt, std::string("none"), {}};
+}
+
+TeamSetup prepareEvaluatedTeam(const EvaluationConfig& config) {
+  TeamSetup team = randomPassTeam();
+  team.name = kEvaluatedTeam;
+  if (!config.weights) return team;
+  if (!fs::is_directory(*config.weights))
+    throw std::runtime_error("weights folder " + config.weights->string() + " does not exist");
+  const fs::path copy = config.out / "weights";
+  replaceWithCopy(*config.weights, copy);
+  team.policy = "greedy";
+  team.weights = copy;
+  if (config.temperature) {
+    // The player takes the greedy temperature from its learning conf only: extend the project's one.
+    std::ostringstream conf;
+    conf << readTextFile(config.game.working_dir / "conf" / "learning.conf") << "\n# set by experiment evaluate\n"
+         << "greedy_temperature = " << *config.temperature << "\n";
+    const fs::path conf_file = config.out / "learning.conf";
+    writeFileAtomically(conf_file, conf.str());
+    team.extra_args = {"--learning-conf", conf_file.string()};
+  }
+  return team;
+}
+
+std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAllocator& ports, std::ostream& log) {
+  fs::create_directories(config.out);
+  ResultsWriter writer(evaluationResults(config.out), evaluationCsvHeader());
+  if (writer.existing().dropped_partial_row)
+    log << "evaluate: ignoring a torn last row of " << evaluationResults(config.out) << "\n";
+  const TeamSetup subject = prepareEvaluatedTeam(config);
+  const TeamSetup opponent = randomPassTeam();
+
+  std::vector<int> pending;
+  for (int game = 1; game <= config.games; ++game)
+    if (!hasGame(writer.existing(), game)) pending.push_back(game);
+  std::vector<GameRecord> records = writer.existing().records;
+  Progress progress(config.games, config.games - static_cast<int>(pending.size()), log);
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr first_error;
+  std::mutex mutex;
+  const auto should_stop = [&failed] { return InterruptFlag::raised() || failed.load(); };
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < pending.size() && !should_stop(); i = next++) {
+      const int game = pending[i];
+      const std::uint64_t seed = evaluationSeed(config.seed, game);
+      const fs::path dir = gameFolder(config.out, "eval", game);
+      try {
+        std::optional<GameOutcome> outcome;
+        for (int attempt = 1; !outcome; ++attempt) {
+          fs::remove_all(dir);
+          try {
+            outcome = playGame(seriesGameSpec(config.game, subject, opponent, game, seed, dir), ports, should_stop);
+          } catch (const GameInterrupted&) {
+            throw;
+          } catch (const GameError& e) {
+            if (attempt >= config.game.attempts) throw;
+            const std::lock_guard lock(mutex);
+            log << "evaluate: game " << game << " failed (" << e.what() << "); playing it again\n";
+          }
+        }
+        tidyGameFolder(config.game, dir);
+        const GameRecord record = seriesRecord(game, *outcome, seed);
+        writer.append(record);
+        progress.gameFinished(record);
+        const std::lock_guard lock(mutex);
+        records.push_back(record);
+      } catch (...) {
+        const std::lock_guard lock(mutex);
+        if (!first_error) first_error = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(config.jobs, static_cast<int>(pending.size())));
+  if (jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::jthread> workers;
+    for (int j = 0; j < jobs; ++j) workers.emplace_back(worker);
+  }
+  if (first_error) std::rethrow_exception(first_error);
+  if (InterruptFlag::raised()) throw GameInterrupted("interrupted");
+  std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) { return a.game < b.game; });
+  return records;
+}
+
+}  // namespace pg::experiment

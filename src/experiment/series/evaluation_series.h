@@ -1,0 +1,37 @@
+#pragma once
+// The evaluation experiment: a team with fixed weights and a low temperature (or the random-pass
+// team itself, for N = 0) against the random-pass team, sides alternating, games in parallel when
+// asked. Resumable: games with a row in eval.csv are not played again.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <vector>
+
+#include "experiment/results/results_file.h"
+#include "experiment/series/series_settings.h"
+
+namespace pg::experiment {
+
+struct EvaluationConfig {
+  std::filesystem::path out;                   // e.g. runs/NAME/eval/10
+  std::optional<std::filesystem::path> weights; // none: the evaluated team passes at random
+  int games = 30;
+  int jobs = 1;
+  std::uint64_t seed = 1;
+  std::optional<double> temperature;  // greedy T; none: the player's default (0.01)
+  GameSettings game;
+};
+
+std::string evaluationCsvHeader();
+inline std::filesystem::path evaluationResults(const std::filesystem::path& out) { return out / "eval.csv"; }
+
+// The evaluated team's setup in `out` (copies the weights into out/weights so that nothing the
+// players do can change the checkpoint; writes out/learning.conf for a non-default temperature).
+TeamSetup prepareEvaluatedTeam(const EvaluationConfig& config);
+TeamSetup randomPassTeam();
+
+// Plays the missing games; returns all results sorted by game. Throws GameInterrupted or GameError.
+std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAllocator& ports, std::ostream& log);
+
+}  // namespace pg::experiment

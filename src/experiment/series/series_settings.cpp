@@ -1,0 +1,61 @@
+#include "experiment/series/series_settings.h"
+
+#include <cstdio>
+
+namespace pg::experiment {
+namespace fs = std::filesystem;
+
+std::uint64_t learningSeed(std::uint64_t base, int game) { return base + static_cast<std::uint64_t>(game); }
+std::uint64_t evaluationSeed(std::uint64_t base, int game) {
+  return base + 100000 + static_cast<std::uint64_t>(game);
+}
+
+GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, const TeamSetup& opponent,
+                        int game, std::uint64_t seed, const fs::path& game_dir) {
+  GameSpec spec;
+  spec.server = settings.server;
+  spec.player = settings.player;
+  spec.working_dir = settings.working_dir;
+  const bool subject_left = subjectSide(game) == Side::Left;
+  spec.left = subject_left ? subject : opponent;
+  spec.right = subject_left ? opponent : subject;
+  for (TeamSetup* team : {&spec.left, &spec.right}) {
+    team->extra_args.insert(team->extra_args.end(), settings.player_args.begin(), settings.player_args.end());
+    team->extra_args.insert(team->extra_args.end(), {"--log-dir", game_dir.string()});
+  }
+  spec.seed = seed;
+  spec.half_time = settings.half_time;
+  spec.out_dir = game_dir;
+  spec.timeout = settings.timeout;
+  spec.extra_server_args = settings.server_args;
+  return spec;
+}
+
+GameRecord seriesRecord(int game, const GameOutcome& outcome, std::uint64_t seed) {
+  GameRecord r;
+  r.game = game;
+  r.subject_side = subjectSide(game);
+  r.left_team = outcome.score.left_team;
+  r.right_team = outcome.score.right_team;
+  r.left_score = outcome.score.left_score;
+  r.right_score = outcome.score.right_score;
+  r.cycles = outcome.score.cycle;
+  r.wall_seconds = outcome.wall_seconds;
+  r.seed = seed;
+  return r;
+}
+
+void tidyGameFolder(const GameSettings& settings, const fs::path& game_dir) {
+  if (settings.keep_text_logs) return;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(game_dir, error))
+    if (entry.path().extension() == ".rcl") fs::remove(entry.path(), error);
+}
+
+fs::path gameFolder(const fs::path& out, const std::string& prefix, int game) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%03d", prefix.c_str(), game);
+  return out / "games" / name;
+}
+
+}  // namespace pg::experiment

@@ -1,0 +1,53 @@
+#pragma once
+// What every game of a series shares, and the layout of a run folder.
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiment/results/game_record.h"
+#include "experiment/run/game_runner.h"
+
+namespace pg::experiment {
+
+struct GameSettings {
+  std::filesystem::path server;
+  std::filesystem::path player;
+  std::filesystem::path working_dir;  // the project root (conf/ is read from there)
+  std::optional<double> half_time;
+  std::chrono::seconds timeout{0};
+  std::vector<std::string> server_args;
+  std::vector<std::string> player_args;
+  bool keep_text_logs = false;  // keep the .rcl of series games (the .rcg is always kept)
+  int attempts = 2;             // a game that fails (timeout, crash) is played again once
+};
+
+// Team names of the series (1-15 characters, as the player requires).
+inline constexpr const char* kLearningTeam = "PGLearn";
+inline constexpr const char* kEvaluatedTeam = "PGEval";
+inline constexpr const char* kRandomTeam = "PGRandom";
+
+// The subject team plays on the left in odd games and on the right in even ones.
+inline Side subjectSide(int game) { return game % 2 == 1 ? Side::Left : Side::Right; }
+
+// Seeds of the series: learning game k gets base + k, evaluation game k gets base + 100000 + k (the
+// same for every checkpoint, so the checkpoints meet the same random draws).
+std::uint64_t learningSeed(std::uint64_t base, int game);
+std::uint64_t evaluationSeed(std::uint64_t base, int game);
+
+// A spec for one game of a series with the subject team on `subjectSide(game)`.
+GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, const TeamSetup& opponent,
+                        int game, std::uint64_t seed, const std::filesystem::path& game_dir);
+
+// The record of a finished game of a series.
+GameRecord seriesRecord(int game, const GameOutcome& outcome, std::uint64_t seed);
+
+// Removes what a series does not keep (.rcl unless asked to keep it).
+void tidyGameFolder(const GameSettings& settings, const std::filesystem::path& game_dir);
+
+// "games/learn_007"
+std::filesystem::path gameFolder(const std::filesystem::path& out, const std::string& prefix, int game);
+
+}  // namespace pg::experiment
