@@ -25,6 +25,7 @@ struct MobileObject {
   Vec2 vel = Vec2::Zero();
   int last_seen_cycle = kNeverSeen;      // server time of the last see that showed it
   int vel_seen_cycle = kNeverSeen;       // ... that gave its velocity (distchg/dirchg)
+  long last_seen_step = -1;              // sensor step counter at that see (advances in stoppage too)
   double pos_error = 100.0;              // rough 1-sigma position uncertainty [m], grows between sights
 
   bool everSeen() const { return last_seen_cycle != kNeverSeen; }

@@ -108,8 +108,6 @@ class WorldModel {
   double selfDistanceToBall() const { return (ball_.pos - self_.pos).norm(); }
 
  private:
-  void advanceSelf();
-  void advanceBall();
   void advancePlayers();
   void updateTime(int server_time);
   void localise(const VisualObservation& see);
@@ -136,6 +134,7 @@ class WorldModel {
   CommandSet last_sent_;        // commands of the current cycle, consumed by the next sense_body
   bool last_sent_valid_ = false;
   int last_sense_time_ = -1;
+  long step_ = 0;  // sense_body count: simulator steps seen, including stoppage
   std::optional<BodySense> last_body_;
 };
 

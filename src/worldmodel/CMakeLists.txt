@@ -1,0 +1,14 @@
+add_library(worldmodel
+  sensor_parser.cpp
+  see_parser.cpp
+  body_parser.cpp
+  hear_parser.cpp
+  command.cpp
+  localisation.cpp
+  intercept.cpp
+  world_model.cpp
+  world_update.cpp
+  world_see.cpp
+)
+target_include_directories(worldmodel PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(worldmodel PUBLIC common PRIVATE passgrad_warnings)
