@@ -42,12 +42,14 @@ Intent setPlayOrPositioning(const Situation& s, DecisionContext& c) {
     if (s.ball_kickable) return kickableAction(s, c);
     return intent::InterceptBall{};
   }
+  // At a kick-off everyone stays in our half; the keep-away push below then points away from the
+  // centre spot, so it cannot bring a player back across the halfway line.
+  if (isKickOff(s.mode)) target.x() = std::min(target.x(), -0.5);
   if (theirs) {
     target = keepAwayFromBall(target, s.ball_pos);
     target.x() = std::clamp(target.x(), -51.5, 51.5);
     target.y() = std::clamp(target.y(), -33.0, 33.0);
   }
-  if (isKickOff(s.mode)) target.x() = std::min(target.x(), -0.5);
   return goToPosition(s, target);
 }
 
