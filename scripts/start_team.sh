@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Starts one team: the goalkeeper first, then the ten field players, a short pause between them so
+# that the server's uniform numbers (given in connection order) follow the start order. Waits for
+# all players; Ctrl-C (or TERM) stops them all. Each player writes its output to its own file in a
+# log folder whose name is printed at the start.
+#
+# Usage: scripts/start_team.sh -h HOST -p PORT -t TEAM [player options...]
+#   player options are passed to every build/bin/player unchanged (e.g. --policy greedy --seed 5).
+# Environment: PLAYER_BIN (default build/bin/player), LOG_ROOT (default logs/), START_GAP (0.2 s).
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+usage="usage: scripts/start_team.sh -h HOST -p PORT -t TEAM [player options...]"
+
+host=127.0.0.1
+port=6000
+team=PassGrad
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -h) host=${2:?$usage}; shift 2 ;;
+    -p) port=${2:?$usage}; shift 2 ;;
+    -t) team=${2:?$usage}; shift 2 ;;
+    --help) echo "$usage"; exit 0 ;;
+    *) break ;;
+  esac
+done
+
+player_bin=${PLAYER_BIN:-$root/build/bin/player}
+if [ ! -x "$player_bin" ]; then
+  echo "start_team: no player program at $player_bin (build it first)" >&2
+  exit 1
+fi
+gap=${START_GAP:-0.2}
+log_dir=${LOG_ROOT:-$root/logs}/team-$team-$(date +%Y%m%d-%H%M%S)-$$
+mkdir -p "$log_dir" || { echo "start_team: cannot create $log_dir" >&2; exit 1; }
+echo "start_team: team $team on $host:$port, player logs in $log_dir"
+
+cd "$root"  # the players' conf paths are relative to the project root
+pids=()
+stop_all() {
+  trap - INT TERM
+  echo "start_team: stopping team $team" >&2
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null; done
+  wait
+  exit 130
+}
+trap stop_all INT TERM
+
+for unum in $(seq 1 11); do
+  goalie=()
+  [ "$unum" -eq 1 ] && goalie=(--goalie)
+  "$player_bin" --host "$host" --port "$port" --team "$team" "${goalie[@]}" "$@" \
+      > "$log_dir/player-$(printf %02d "$unum").log" 2>&1 &
+  pids+=($!)
+  sleep "$gap"
+done
+
+# Players end by themselves at time_over or when the server has been silent for a few seconds.
+status=0
+for pid in "${pids[@]}"; do
+  wait "$pid" || status=1
+done
+echo "start_team: team $team finished (logs in $log_dir)"
+exit $status
