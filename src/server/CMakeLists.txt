@@ -8,6 +8,7 @@ add_library(server_sensors
   sensors/visual_sensor.cpp
   sensors/body_sensor.cpp
   sensors/aural_sensor.cpp
+  sensors/coach_visual.cpp
 )
 target_include_directories(server_sensors PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(server_sensors PUBLIC common PRIVATE passgrad_warnings)
@@ -20,3 +21,22 @@ add_library(server_log
   log/rcl_writer.cpp
 )
 target_link_libraries(server_log PUBLIC server_sensors common PRIVATE passgrad_warnings)
+
+add_library(server_net net/udp_socket.cpp)
+target_link_libraries(server_net PUBLIC Boost::boost Threads::Threads common PRIVATE passgrad_warnings)
+target_compile_definitions(server_net PUBLIC BOOST_ASIO_NO_DEPRECATED)
+# asio's inlined scheduler code trips -Wnull-dereference at -O2 (a known false positive).
+target_compile_options(server_net PUBLIC -Wno-null-dereference)
+
+# The server process needs the simulation core (server-core's target).
+if(TARGET server_core)
+  add_library(server_app
+    app/options.cpp
+    app/server_app.cpp
+    app/server_clients.cpp
+  )
+  target_link_libraries(server_app PUBLIC server_core server_net server_log server_sensors common
+                                   PRIVATE passgrad_warnings)
+  add_executable(soccer_server app/main.cpp)
+  target_link_libraries(soccer_server PRIVATE server_app passgrad_warnings)
+endif()

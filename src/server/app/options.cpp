@@ -1,0 +1,89 @@
+#include "server/app/options.h"
+
+#include <charconv>
+
+#include "common/params/param_io.h"
+
+namespace pg::server {
+namespace {
+
+std::optional<std::uint64_t> parseSeed(std::string_view text) {
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+std::string serverUsage() {
+  return "usage: soccer_server [server::NAME=VALUE ...] [player::NAME=VALUE ...] [--conf FILE] [--seed N]\n"
+         "                     [--host ADDR] [--help]\n"
+         "  server::NAME=VALUE  set a server parameter (e.g. server::synch_mode=true server::half_time=10)\n"
+         "  player::NAME=VALUE  set a heterogeneous player parameter (e.g. player::random_seed=42)\n"
+         "  --conf FILE         read NAME = VALUE lines (server:: / player:: prefixes allowed) before the\n"
+         "                      command-line assignments are applied\n"
+         "  --seed N            seed of every random draw (same seed + same clients = same game)\n"
+         "  --host ADDR         address to bind (default 127.0.0.1)\n"
+         "  --pregame-pause-ms MS  synch mode: minimum think phase before kick-off while players are\n"
+         "                      missing (default 50, as rcssserver)\n";
+}
+
+OptionsResult parseServerOptions(const std::vector<std::string>& args) {
+  ServerOptions o;
+  ParamDiagnostics diags;
+  std::vector<std::string> assignments;
+  std::vector<std::string> confs;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const auto value = [&](const char* what) -> std::optional<std::string> {
+      if (i + 1 >= args.size()) return std::nullopt;
+      (void)what;
+      return args[++i];
+    };
+    if (a == "--help" || a == "-help" || a == "-h") {
+      o.help = true;
+    } else if (a == "--conf" || a == "-conf" || a == "--include" || a == "-include") {
+      const auto v = value("FILE");
+      if (!v) return {std::nullopt, a + " needs a file name"};
+      confs.push_back(*v);
+    } else if (a == "--seed") {
+      const auto v = value("N");
+      const auto seed = v ? parseSeed(*v) : std::nullopt;
+      if (!seed) return {std::nullopt, "--seed needs a non-negative integer"};
+      o.seed = seed;
+    } else if (a == "--pregame-pause-ms") {
+      const auto v = value("MS");
+      const auto ms = v ? parseSeed(*v) : std::nullopt;
+      if (!ms || *ms > 10000) return {std::nullopt, "--pregame-pause-ms needs an integer 0..10000"};
+      o.pregame_pause_ms = static_cast<int>(*ms);
+    } else if (a == "--host") {
+      const auto v = value("ADDR");
+      if (!v || v->empty()) return {std::nullopt, "--host needs an address"};
+      o.host = *v;
+    } else if ((a.starts_with("server::") || a.starts_with("player::")) && a.find('=') == std::string::npos) {
+      return {std::nullopt, "'" + a + "' needs a value: " + a + "=VALUE"};
+    } else if (isParamArgument(a)) {
+      assignments.push_back(a);
+    } else {
+      return {std::nullopt, "unknown argument '" + a + "'"};
+    }
+  }
+  for (const std::string& conf : confs)
+    if (auto err = loadParamFile(o.sp, o.pp, conf, "server", diags)) return {std::nullopt, *err};
+  for (const std::string& a : assignments)
+    if (auto err = applyParamArgument(o.sp, o.pp, a, diags)) return {std::nullopt, *err};
+  // rcssserver's server::random_seed is not a v19 protocol parameter; accept it as the seed.
+  if (const auto it = o.sp.unknown.find("random_seed"); it != o.sp.unknown.end()) {
+    const auto seed = parseSeed(it->second);
+    if (!seed) return {std::nullopt, "server::random_seed needs a non-negative integer"};
+    if (!o.seed) o.seed = seed;
+    o.sp.unknown.erase(it);
+  }
+  for (const auto& [name, v] : o.sp.unknown) o.warnings.push_back("unknown parameter server::" + name + " (ignored)");
+  for (const auto& [name, v] : o.pp.unknown) o.warnings.push_back("unknown parameter player::" + name + " (ignored)");
+  if (o.sp.simulator_step <= 0) return {std::nullopt, "server::simulator_step must be positive"};
+  return {std::move(o), {}};
+}
+
+}  // namespace pg::server

@@ -1,0 +1,241 @@
+#include "server/app/server_app.h"
+
+#include <boost/asio/post.hpp>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <ostream>
+
+#include "common/params/param_io.h"
+#include "server/sensors/body_sensor.h"
+#include "server/sensors/coach_visual.h"
+
+namespace pg::server {
+namespace {
+
+std::uint64_t clockSeed() {
+  return static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
+}
+
+}  // namespace
+
+ServerApp::ServerApp(ServerOptions options, std::ostream& out, std::ostream& err)
+    : opt_(std::move(options)),
+      out_(out),
+      err_(err),
+      seed_(opt_.seed.value_or(clockSeed())),
+      signals_(io_, SIGINT, SIGTERM),
+      sim_(opt_.sp, opt_.pp, seed_, true),
+      visual_(sim_.serverParam(), sim_.playerTypes()),
+      aural_(sim_.serverParam()),
+      auto_mode_(sim_.serverParam()),
+      sensor_rng_(seed_ ^ 0x9E3779B97F4A7C15ULL),
+      start_time_(std::time(nullptr)) {}
+
+ServerApp::~ServerApp() = default;
+
+std::optional<std::string> ServerApp::start() {
+  const ServerParam& sp = sim_.serverParam();
+  init_socket_ = UdpSocket::create(io_);
+  trainer_socket_ = UdpSocket::create(io_);
+  olcoach_socket_ = UdpSocket::create(io_);
+  if (auto e = init_socket_->bind(opt_.host, sp.port)) return e;
+  if (auto e = trainer_socket_->bind(opt_.host, sp.coach_port)) return e;
+  if (auto e = olcoach_socket_->bind(opt_.host, sp.olcoach_port)) return e;
+  player_port_ = init_socket_->localPort();
+  trainer_port_ = trainer_socket_->localPort();
+  olcoach_port_ = olcoach_socket_->localPort();
+  init_socket_->startReceiving([this](const UdpEndpoint& from, std::string_view b) { onInitPort(from, b); });
+  trainer_socket_->startReceiving([this](const UdpEndpoint& from, std::string_view b) { onTrainerPort(from, b); });
+  olcoach_socket_->startReceiving([this](const UdpEndpoint& from, std::string_view b) { onOnlineCoachPort(from, b); });
+  if (sp.game_logging) {
+    rcg_ = std::make_unique<RcgWriter>(sim_.serverParam(), start_time_);
+    if (auto e = rcg_->open(sim_.playerParam(), sim_.playerTypes())) return e;
+  }
+  if (sp.text_logging) {
+    rcl_ = std::make_unique<RclWriter>(sim_.serverParam(), start_time_);
+    if (auto e = rcl_->open()) return e;
+  }
+  signals_.async_wait([this](const boost::system::error_code& ec, int) {
+    if (!ec) stop_requested_ = true;
+  });
+  out_ << "soccer_server: players on " << opt_.host << ':' << player_port_ << ", trainer on " << trainer_port_
+       << ", online coaches on " << olcoach_port_ << (sp.synch_mode ? " (synch mode)" : " (real time)") << '\n'
+       << "Simulator Random Seed: " << seed_ << '\n'
+       << "Hetero Player Seed: " << sim_.playerParam().random_seed << std::endl;
+  return std::nullopt;
+}
+
+int ServerApp::run() {
+  if (sim_.serverParam().synch_mode) timer_ = std::make_unique<SynchTimer>();
+  else timer_ = std::make_unique<RealTimeTimer>(std::chrono::milliseconds(sim_.serverParam().simulator_step));
+  timer_->run(*this);
+  finish();
+  return consecutive_missed_ > 20 ? 2 : 0;
+}
+
+void ServerApp::requestStop() {
+  stop_requested_ = true;
+  boost::asio::post(io_, [] {});  // wakes a blocked poll
+}
+
+// ---------------------------------------------------------------- cycle phases
+
+void ServerApp::poll(Clock::time_point deadline, bool stop_when_all_done) {
+  while (!finished_) {
+    if (stop_requested_) {
+      finished_ = true;
+      return;
+    }
+    if (stop_when_all_done && allDone()) return;
+    if (io_.run_one_until(deadline) == 0) {
+      if (io_.stopped()) io_.restart();
+      return;
+    }
+  }
+}
+
+void ServerApp::beginThink() {
+  for (std::size_t i = 0; i < clients_.size(); ++i) {
+    Client* c = clients_[i].get();
+    if (!c) continue;
+    const PlayerState& p = sim_.state().players[i];
+    c->done = false;
+    c->waited = p.enabled && p.connected;
+    if (c->waited) c->socket->send("(think)", c->peer);
+  }
+  if (trainer_) {
+    trainer_->done = false;
+    trainer_->waited = trainer_->eye;
+    if (trainer_->waited) trainer_->socket->send("(think)", trainer_->peer);
+  }
+}
+
+bool ServerApp::allDone() const {
+  for (std::size_t i = 0; i < clients_.size(); ++i) {
+    const Client* c = clients_[i].get();
+    if (c && c->waited && !c->done && sim_.state().players[i].enabled) return false;
+  }
+  return !(trainer_ && trainer_->waited && !trainer_->done);
+}
+
+void ServerApp::missedCycle() {
+  ++consecutive_missed_;
+  err_ << "Someone missed a cycle (time " << sim_.state().game.time << ")\n";
+  if (consecutive_missed_ > 20) {
+    err_ << "soccer_server: more than 20 consecutive cycles missed, shutting down" << std::endl;
+    finished_ = true;
+  }
+}
+
+Clock::duration ServerApp::minimumThinkTime() const {
+  const GameState& g = sim_.state().game;
+  if (g.time <= 0 && g.play_mode == PlayMode::BeforeKickOff && !sim_.allPlayersConnected())
+    return std::chrono::milliseconds(opt_.pregame_pause_ms);
+  return Clock::duration::zero();
+}
+
+void ServerApp::step() {
+  if (stop_requested_) {
+    finished_ = true;
+    return;
+  }
+  if (sim_.serverParam().synch_mode) {
+    if (allDone()) consecutive_missed_ = 0;
+    executePending();
+  }
+  sim_.step();
+  if (rcg_) rcg_->recordStep(sim_.state());
+  const GameState& g = sim_.state().game;
+  switch (auto_mode_.afterStep(g.play_mode, g.time, sim_.allPlayersConnected())) {
+    case AutoMode::Action::KickOff: sim_.startKickOff(); break;
+    case AutoMode::Action::EndGame: finished_ = true; break;
+    case AutoMode::Action::None: break;
+  }
+  flushEvents();
+  sendSensors();
+}
+
+void ServerApp::sendSensors() {
+  const WorldState& world = sim_.state();
+  const ServerParam& sp = sim_.serverParam();
+  for (std::size_t i = 0; i < clients_.size(); ++i) {
+    Client* c = clients_[i].get();
+    const PlayerState& p = world.players[i];
+    if (!c || !p.enabled || !p.connected) continue;
+    buffer_.clear();
+    buildSenseBody(world, sp, p.id, buffer_);
+    c->socket->send(buffer_.view(), c->peer);
+    if (p.id.side == Side::Left ? sp.fullstate_l : sp.fullstate_r) {
+      buffer_.clear();
+      buildFullstate(world, sp, p.id, buffer_);
+      c->socket->send(buffer_.view(), c->peer);
+    }
+  }
+  aural_.deliver(world, sensor_rng_, [this](PlayerId id, std::string_view text) { sendToPlayer(id.index(), text); });
+  for (std::size_t i = 0; i < clients_.size(); ++i) {
+    Client* c = clients_[i].get();
+    const PlayerState& p = world.players[i];
+    if (!c || !p.enabled || !p.connected || !p.synch_see) continue;
+    if (++c->see_count < synchSeeInterval(p.view_width)) continue;
+    c->see_count = 0;
+    buffer_.clear();
+    visual_.build(world, p.id, sensor_rng_, buffer_);
+    c->socket->send(buffer_.view(), c->peer);
+  }
+  if (trainer_ && trainer_->eye) {
+    buffer_.clear();
+    buildSeeGlobal(world, sp, buffer_);
+    trainer_->socket->send(buffer_.view(), trainer_->peer);
+  }
+}
+
+void ServerApp::flushEvents() {
+  SimEvents ev = sim_.takeEvents();
+  if (ev.empty()) return;
+  const GameState& g = sim_.state().game;
+  for (std::size_t k = 0; k < ev.referee.size(); ++k) {
+    buffer_.clear();
+    buildRefereeHear(k < ev.referee_times.size() ? ev.referee_times[k] : g.time, ev.referee[k], buffer_);
+    for (std::size_t i = 0; i < clients_.size(); ++i)
+      if (clients_[i] && sim_.state().players[i].enabled) clients_[i]->socket->send(buffer_.view(), clients_[i]->peer);
+    if (trainer_) trainer_->socket->send(buffer_.view(), trainer_->peer);
+    if (rcl_) rcl_->referee(g, ev.referee[k]);
+  }
+  for (const PlayerTypeChange& change : ev.type_changes) {
+    for (std::size_t i = 0; i < clients_.size(); ++i) {
+      if (!clients_[i] || !sim_.state().players[i].enabled) continue;
+      buffer_.clear();
+      buffer_.put("(change_player_type ").putInt(change.player.unum);
+      if (PlayerId::fromIndex(static_cast<int>(i)).side == change.player.side) buffer_.spaceInt(change.type);
+      buffer_.put(')');
+      clients_[i]->socket->send(buffer_.view(), clients_[i]->peer);
+    }
+    if (rcl_) rcl_->typeChange(g, change.player, change.type);
+  }
+  if (!ev.says.empty()) aural_.queue(ev.says);
+}
+
+void ServerApp::sendToPlayer(int index, std::string_view text) {
+  Client* c = clients_[static_cast<std::size_t>(index)].get();
+  if (c) c->socket->send(text, c->peer);
+}
+
+void ServerApp::finish() {
+  if (finalized_) return;
+  finalized_ = true;
+  const GameState& g = sim_.state().game;
+  if (rcg_) final_rcg_ = rcg_->finish(sim_.state());
+  if (rcl_) final_rcl_ = rcl_->finish(g);
+  const auto name = [&](int s) {
+    const std::string& n = g.team_names[static_cast<std::size_t>(s)];
+    return n.empty() ? std::string("null") : n;
+  };
+  out_ << "RESULT " << name(0) << ' ' << g.score[0] << ' ' << g.score[1] << ' ' << name(1) << std::endl;
+}
+
+std::string ServerApp::playerLabel(PlayerId id) const {
+  return sim_.state().game.team_names[static_cast<std::size_t>(sideIndex(id.side))] + "_" + std::to_string(id.unum);
+}
+
+}  // namespace pg::server

@@ -1,0 +1,122 @@
+#pragma once
+// The whole server process around the simulation core: the UDP ports and one socket per client,
+// the init handshake, command delivery, the sensors after every step, the game and text logs, the
+// auto-mode referee and the end of the game. A Timer (real time or synch) drives the cycles.
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <array>
+#include <atomic>
+#include <iosfwd>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "server/app/auto_mode.h"
+#include "server/app/options.h"
+#include "server/app/timer.h"
+#include "server/core/simulation.h"
+#include "server/log/rcg_writer.h"
+#include "server/log/rcl_writer.h"
+#include "server/net/udp_socket.h"
+#include "server/sensors/aural_sensor.h"
+#include "server/sensors/message_buffer.h"
+#include "server/sensors/visual_sensor.h"
+
+namespace pg::server {
+
+class ServerApp final : public CycleLoop {
+ public:
+  // `out` gets the result line and progress messages, `err` the errors.
+  ServerApp(ServerOptions options, std::ostream& out, std::ostream& err);
+  ~ServerApp() override;
+
+  // Binds the ports and opens the logs; an error text (port in use, bad log dir) on failure.
+  std::optional<std::string> start();
+  // Plays until the game ends (auto mode), a signal arrives or requestStop(); returns the exit code.
+  int run();
+  // Thread-safe: ends the game at the next opportunity (tests; signals use the same path).
+  void requestStop();
+
+  int playerPort() const { return player_port_; }
+  int trainerPort() const { return trainer_port_; }
+  int onlineCoachPort() const { return olcoach_port_; }
+  const Simulation& simulation() const { return sim_; }
+  std::string finalGameLog() const { return final_rcg_; }
+  std::string finalTextLog() const { return final_rcl_; }
+
+  // CycleLoop
+  bool finished() const override { return finished_; }
+  void poll(Clock::time_point deadline, bool stop_when_all_done) override;
+  void step() override;
+  void beginThink() override;
+  bool allDone() const override;
+  void missedCycle() override;
+  Clock::duration minimumThinkTime() const override;
+
+ private:
+  struct Client {
+    std::shared_ptr<UdpSocket> socket;
+    UdpEndpoint peer;
+    bool done = false;
+    bool waited = false;                // sent (think) this cycle
+    int see_count = 0;                  // synch-see counter (spec 2.2), not reset by change_view
+    std::vector<std::string> pending;   // synch mode: datagrams kept until the step, in arrival order
+  };
+  struct Trainer : Client {
+    bool eye = false;
+    double version = 19.0;
+  };
+
+  void onInitPort(const UdpEndpoint& from, std::string_view bytes);
+  void onPlayerDatagram(int index, std::string_view bytes);
+  void onTrainerPort(const UdpEndpoint& from, std::string_view bytes);
+  void onTrainerDatagram(std::string_view bytes);
+  void onOnlineCoachPort(const UdpEndpoint& from, std::string_view bytes);
+
+  void executePlayer(int index, std::string_view text);
+  void executeTrainer(std::string_view text);
+  void executePending();
+  void sendWelcome(Client& client, PlayerId id, bool reconnect, PlayMode mode);
+  void sendParameters(Client& client, int version);
+  void dropClient(int index);
+
+  void flushEvents();
+  void sendSensors();
+  void sendToPlayer(int index, std::string_view text);
+  void finish();
+  std::string playerLabel(PlayerId id) const;
+
+  ServerOptions opt_;
+  std::ostream& out_;
+  std::ostream& err_;
+  std::uint64_t seed_;
+  boost::asio::io_context io_;
+  boost::asio::signal_set signals_;
+  Simulation sim_;
+  VisualSensor visual_;
+  AuralSensor aural_;
+  AutoMode auto_mode_;
+  std::unique_ptr<Timer> timer_;
+  std::mt19937_64 sensor_rng_;
+  std::time_t start_time_;
+  std::unique_ptr<RcgWriter> rcg_;
+  std::unique_ptr<RclWriter> rcl_;
+
+  std::shared_ptr<UdpSocket> init_socket_, trainer_socket_, olcoach_socket_;
+  std::array<std::unique_ptr<Client>, kMaxPlayers> clients_;
+  std::map<UdpEndpoint, int> client_of_peer_;
+  std::unique_ptr<Trainer> trainer_;
+  int player_port_ = 0, trainer_port_ = 0, olcoach_port_ = 0;
+
+  bool finished_ = false;
+  bool finalized_ = false;
+  std::atomic<bool> stop_requested_{false};
+  int consecutive_missed_ = 0;
+  std::string final_rcg_, final_rcl_;
+  MessageBuffer buffer_;
+};
+
+}  // namespace pg::server

@@ -1,0 +1,228 @@
+// ServerApp: everything that arrives from a client (spec 1): the init port, the per-client sockets,
+// the trainer and the online coach ports.
+#include <cstdlib>
+#include <ostream>
+
+#include "common/params/param_io.h"
+#include "common/sexp/sexp_reader.h"
+#include "server/app/server_app.h"
+#include "server/sensors/body_sensor.h"
+
+namespace pg::server {
+namespace {
+
+std::string_view withoutTerminator(std::string_view bytes) {
+  if (const auto nul = bytes.find('\0'); nul != std::string_view::npos) bytes = bytes.substr(0, nul);
+  while (!bytes.empty() && (bytes.back() == '\n' || bytes.back() == '\r')) bytes.remove_suffix(1);
+  return bytes;
+}
+
+std::string_view trimmedFront(std::string_view text) {
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  return text;
+}
+
+bool startsWith(std::string_view text, std::string_view prefix) {
+  return trimmedFront(text).substr(0, prefix.size()) == prefix;
+}
+
+bool containsDone(std::string_view text) {
+  if (text.find("done") == std::string_view::npos) return false;
+  thread_local sexp::Document doc;
+  if (doc.parse(text)) return false;
+  for (sexp::Node n : doc.root())
+    if (n.isList() && n.size() == 1 && n.head() == "done") return true;
+  return false;
+}
+
+// `(version V)` anywhere in an init message; `fallback` when absent or malformed.
+double initVersion(std::string_view text, double fallback) {
+  const auto at = text.find("(version ");
+  if (at == std::string_view::npos) return fallback;
+  const std::string number(text.substr(at + 9, 32));
+  char* end = nullptr;
+  const double v = std::strtod(number.c_str(), &end);
+  return end == number.c_str() ? fallback : v;
+}
+
+}  // namespace
+
+void ServerApp::onInitPort(const UdpEndpoint& from, std::string_view bytes) {
+  const std::string_view text = withoutTerminator(bytes);
+  if (text.empty()) return;
+  if (const auto it = client_of_peer_.find(from);
+      it != client_of_peer_.end() && !startsWith(text, "(init") && !startsWith(text, "(reconnect")) {
+    sendToPlayer(it->second, "(error only_init_allowed_on_init_port)");
+    return;
+  }
+  const ConnectResult result = sim_.handleInitDatagram(text);
+  if (!result.ok()) {
+    init_socket_->send(result.error, from);
+    flushEvents();
+    return;
+  }
+  const PlayerId id = *result.player;
+  const int index = id.index();
+  if (clients_[static_cast<std::size_t>(index)]) dropClient(index);  // a reconnect replaces the old client
+  auto client = std::make_unique<Client>();
+  client->socket = UdpSocket::create(io_);
+  if (auto e = client->socket->bind(opt_.host, 0)) {
+    err_ << "soccer_server: cannot open a client socket: " << *e << '\n';
+    sim_.disconnect(id);
+    init_socket_->send("(error connection_failed)", from);
+    return;
+  }
+  client->peer = from;
+  client->socket->startReceiving([this, index](const UdpEndpoint&, std::string_view b) { onPlayerDatagram(index, b); });
+  clients_[static_cast<std::size_t>(index)] = std::move(client);
+  client_of_peer_[from] = index;
+  if (rcl_) rcl_->received(sim_.state().game, playerLabel(id), text);
+  sendWelcome(*clients_[static_cast<std::size_t>(index)], id, startsWith(text, "(reconnect"), result.mode);
+  flushEvents();
+}
+
+void ServerApp::sendWelcome(Client& client, PlayerId id, bool reconnect, PlayMode mode) {
+  const PlayerState& me = sim_.state().player(id);
+  buffer_.clear();
+  if (reconnect) buffer_.put("(reconnect ").put(sideChar(id.side)).put(' ').put(toString(mode)).put(')');
+  else buffer_.put("(init ").put(sideChar(id.side)).spaceInt(id.unum).put(' ').put(toString(mode)).put(')');
+  client.socket->send(buffer_.view(), client.peer);
+  sendParameters(client, static_cast<int>(me.version));
+  for (const PlayerState& other : sim_.state().players) {
+    if (!other.enabled || other.id == id || other.type == 0) continue;
+    buffer_.clear();
+    buffer_.put("(change_player_type ").putInt(other.id.unum);
+    if (other.id.side == id.side) buffer_.spaceInt(other.type);
+    buffer_.put(')');
+    client.socket->send(buffer_.view(), client.peer);
+  }
+  if (me.version >= 18.0) client.socket->send("(ok synch_see)", client.peer);
+}
+
+void ServerApp::sendParameters(Client& client, int version) {
+  client.socket->send(serializeServerParam(sim_.serverParam(), version), client.peer);
+  client.socket->send(serializePlayerParam(sim_.playerParam(), version), client.peer);
+  for (const PlayerType& t : sim_.playerTypes()) client.socket->send(serializePlayerType(t, version), client.peer);
+}
+
+void ServerApp::dropClient(int index) {
+  auto& slot = clients_[static_cast<std::size_t>(index)];
+  if (!slot) return;
+  slot->socket->close();
+  client_of_peer_.erase(slot->peer);
+  slot.reset();
+}
+
+void ServerApp::onPlayerDatagram(int index, std::string_view bytes) {
+  Client* c = clients_[static_cast<std::size_t>(index)].get();
+  if (!c || bytes.empty()) return;
+  if (sim_.serverParam().synch_mode) {
+    // Kept until the step and executed in player order, so that a seeded game does not depend on
+    // the order in which datagrams of one think phase happen to arrive.
+    c->pending.emplace_back(bytes);
+    if (containsDone(withoutTerminator(bytes))) c->done = true;
+    return;
+  }
+  executePlayer(index, bytes);
+}
+
+void ServerApp::executePlayer(int index, std::string_view bytes) {
+  const bool terminated = bytes.find('\0') != std::string_view::npos;
+  const std::string_view text = withoutTerminator(bytes);
+  const PlayerId id = PlayerId::fromIndex(index);
+  if (!terminated) sendToPlayer(index, "(warning message_not_null_terminated)");
+  if (rcl_) rcl_->received(sim_.state().game, playerLabel(id), text);
+  const CommandResult r = sim_.executePlayerCommands(id, text);
+  for (const std::string& reply : r.replies) sendToPlayer(index, reply);
+  Client* c = clients_[static_cast<std::size_t>(index)].get();
+  if (r.done && c) c->done = true;
+  if (r.sense_body_requested) {
+    buffer_.clear();
+    buildSenseBody(sim_.state(), sim_.serverParam(), id, buffer_);
+    sendToPlayer(index, buffer_.view());
+  }
+  if (r.bye) dropClient(index);
+  flushEvents();
+}
+
+void ServerApp::executePending() {
+  if (trainer_ && !trainer_->pending.empty()) {
+    auto pending = std::move(trainer_->pending);
+    trainer_->pending.clear();
+    for (const std::string& d : pending) executeTrainer(d);
+  }
+  for (std::size_t i = 0; i < clients_.size(); ++i) {
+    if (!clients_[i] || clients_[i]->pending.empty()) continue;
+    auto pending = std::move(clients_[i]->pending);
+    clients_[i]->pending.clear();
+    for (const std::string& d : pending) {
+      if (!clients_[i]) break;  // bye
+      executePlayer(static_cast<int>(i), d);
+    }
+  }
+}
+
+// ---------------------------------------------------------------- trainer and online coach
+
+void ServerApp::onTrainerPort(const UdpEndpoint& from, std::string_view bytes) {
+  const std::string_view text = withoutTerminator(bytes);
+  if (text.empty()) return;
+  if (trainer_ && from == trainer_->peer) {
+    onTrainerDatagram(bytes);
+    return;
+  }
+  if (!startsWith(text, "(init")) {
+    trainer_socket_->send("(error unknown_command)", from);
+    return;
+  }
+  const ServerParam& sp = sim_.serverParam();
+  if (!sp.coach && !sp.coach_w_referee) {
+    trainer_socket_->send("(error connected_offline_coach_without_coach_mode)", from);
+    return;
+  }
+  if (trainer_) {
+    trainer_socket_->send("(error already_have_offline_coach)", from);
+    return;
+  }
+  auto t = std::make_unique<Trainer>();
+  t->socket = UdpSocket::create(io_);
+  if (auto e = t->socket->bind(opt_.host, 0)) {
+    trainer_socket_->send("(error connection_failed)", from);
+    return;
+  }
+  t->peer = from;
+  t->version = initVersion(text, 19.0);
+  t->socket->startReceiving([this](const UdpEndpoint&, std::string_view b) { onTrainerDatagram(b); });
+  trainer_ = std::move(t);
+  if (rcl_) rcl_->received(sim_.state().game, "Coach", text);
+  trainer_->socket->send("(init ok)", trainer_->peer);
+  sendParameters(*trainer_, static_cast<int>(trainer_->version));
+}
+
+void ServerApp::onTrainerDatagram(std::string_view bytes) {
+  if (!trainer_ || bytes.empty()) return;
+  if (sim_.serverParam().synch_mode) {
+    trainer_->pending.emplace_back(bytes);
+    if (containsDone(withoutTerminator(bytes))) trainer_->done = true;
+    return;
+  }
+  executeTrainer(bytes);
+}
+
+void ServerApp::executeTrainer(std::string_view bytes) {
+  const std::string_view text = withoutTerminator(bytes);
+  if (text.empty() || !trainer_) return;
+  if (rcl_) rcl_->received(sim_.state().game, "Coach", text);
+  const TrainerResult r = sim_.executeTrainerCommand(text);
+  for (const std::string& reply : r.replies) trainer_->socket->send(reply, trainer_->peer);
+  if (r.done) trainer_->done = true;
+  if (r.eye) trainer_->eye = *r.eye;
+  flushEvents();
+}
+
+void ServerApp::onOnlineCoachPort(const UdpEndpoint& from, std::string_view bytes) {
+  // Online coaches are not supported by this server (spec 11 allows leaving them out).
+  if (!withoutTerminator(bytes).empty()) olcoach_socket_->send("(error unknown_command)", from);
+}
+
+}  // namespace pg::server
