@@ -108,7 +108,12 @@ void PlayerAgent::handle(const SensorMessage& message) {
   std::visit(Overloaded{
                  [&](const InitReply& init) {
                    InitReply reply = init;
-                   if (reply.reconnect) reply.unum = options_.reconnect_unum;
+                   if (reply.reconnect) {
+                     // (reconnect SIDE MODE) carries no number: it is the one we asked for. Handed
+                     // on as a plain init so that the world model takes the number.
+                     reply.reconnect = false;
+                     reply.unum = options_.reconnect_unum;
+                   }
                    wm_.applyInit(reply);
                    wm_.setGoalie(options_.goalie);
                    if (!initialised_) {

@@ -5,3 +5,17 @@ if(TARGET agent_core AND TARGET learning)
     LIBS agent_core)
   target_compile_definitions(agent_test PRIVATE PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The UDP client against a scripted loopback server.
+if(TARGET agent)
+  passgrad_add_test(agent_connection_test SOURCES server_connection_test.cpp LIBS agent)
+  # Boost.Asio's templates trip GCC's -Wnull-dereference (false positives inside the library).
+  set_source_files_properties(server_connection_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+endif()
+
+# One short game against our own server (label "integration"; about 10-30 s).
+if(TARGET player AND TARGET soccer_server)
+  passgrad_add_test(agent_game_test SOURCES game_integration_test.cpp LABELS integration)
+  target_compile_definitions(agent_game_test PRIVATE PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(agent_game_test player soccer_server)
+endif()

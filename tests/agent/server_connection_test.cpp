@@ -1,0 +1,84 @@
+// The UDP client against a scripted server on loopback: init goes to the well-known port, the reply
+// comes from a second socket (the server's per-client port), and every later datagram must go there.
+#include <gtest/gtest.h>
+
+#include <boost/asio.hpp>
+#include <thread>
+
+#include "agent/server_connection.h"
+
+namespace pg {
+namespace {
+
+namespace asio = boost::asio;
+using asio::ip::udp;
+using namespace std::chrono_literals;
+
+struct ScriptedServer {
+  asio::io_context io;
+  udp::socket well_known{io, udp::endpoint(asio::ip::address_v4::loopback(), 0)};
+  udp::socket per_client{io, udp::endpoint(asio::ip::address_v4::loopback(), 0)};
+
+  std::string receive(udp::socket& s, udp::endpoint& from) {
+    std::array<char, 8192> buf{};
+    const std::size_t n = s.receive_from(asio::buffer(buf), from);
+    return std::string(buf.data(), n);
+  }
+  void send(udp::socket& s, const std::string& text, const udp::endpoint& to) {
+    std::string d = text;
+    d.push_back('\0');
+    s.send_to(asio::buffer(d), to);
+  }
+};
+
+TEST(ServerConnection, InitMessages) {
+  EXPECT_EQ(initMessage("PassGrad", 19, false), "(init PassGrad (version 19))");
+  EXPECT_EQ(initMessage("PassGrad", 19, true), "(init PassGrad (version 19) (goalie))");
+  EXPECT_EQ(reconnectMessage("PassGrad", 7), "(reconnect PassGrad 7)");
+}
+
+TEST(ServerConnection, RepliesComeFromThePerClientPortAndLaterCommandsGoThere) {
+  ScriptedServer server;
+  ServerConnection client("127.0.0.1", server.well_known.local_endpoint().port());
+  ASSERT_TRUE(client.send(initMessage("T", 19, true)));
+
+  udp::endpoint client_ep;
+  const std::string init = server.receive(server.well_known, client_ep);
+  EXPECT_EQ(init, std::string("(init T (version 19) (goalie))") + '\0');  // NUL-terminated
+  server.send(server.per_client, "(init l 1 before_kick_off)", client_ep);
+
+  const auto reply = client.receive(1000ms);
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(*reply, "(init l 1 before_kick_off)");  // terminator stripped
+  EXPECT_TRUE(client.peerKnown());
+  EXPECT_EQ(client.peerPort(), server.per_client.local_endpoint().port());
+
+  ASSERT_TRUE(client.send("(turn 30)(done)"));
+  udp::endpoint from;
+  EXPECT_EQ(server.receive(server.per_client, from), std::string("(turn 30)(done)") + '\0');
+  EXPECT_EQ(from.port(), client.localPort());
+}
+
+TEST(ServerConnection, ReceiveTimesOutWithoutBusyWaiting) {
+  ScriptedServer server;
+  ServerConnection client("127.0.0.1", server.well_known.local_endpoint().port());
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(client.receive(50ms).has_value());
+  const auto waited = std::chrono::steady_clock::now() - start;
+  EXPECT_GE(waited, 45ms);
+  // The socket stays usable after a timeout.
+  client.send("(init T (version 19))");
+  udp::endpoint ep;
+  server.receive(server.well_known, ep);
+  server.send(server.well_known, "(init r 2 before_kick_off)", ep);
+  const auto reply = client.receive(1000ms);
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(*reply, "(init r 2 before_kick_off)");
+}
+
+TEST(ServerConnection, UnknownHostIsAClearError) {
+  EXPECT_THROW(ServerConnection("no.such.host.invalid", 6000), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace pg
