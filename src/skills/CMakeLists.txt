@@ -1,0 +1,8 @@
+add_library(skills
+  kick_planner.cpp
+  movement.cpp
+  ball_skills.cpp
+  goalie_and_look.cpp
+)
+target_include_directories(skills PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(skills PUBLIC worldmodel PRIVATE passgrad_warnings)

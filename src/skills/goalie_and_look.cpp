@@ -1,0 +1,67 @@
+// Goalie catch and kick-out, and where to point the head.
+#include <algorithm>
+#include <cmath>
+
+#include "skills/skills.h"
+
+namespace pg::skills {
+
+std::optional<BodyCommand> goalieCatch(const WorldModel& wm) {
+  if (!wm.ballCatchable()) return std::nullopt;
+  // catch acts when received, on the ball where it is now.
+  const ServerParam& sp = wm.serverParam();
+  const double dir = (directionOf(wm.ball().rel_pos) - wm.self().body).degrees();
+  return BodyCommand::catchBall(std::clamp(dir, sp.min_catch_angle, sp.max_catch_angle));
+}
+
+BodyCommand goalieKickOut(const WorldModel& wm, const Vec2& target) {
+  return kickTo(wm, target, wm.serverParam().ball_speed_max, 3);
+}
+
+LookCommands lookAtBallAndPlay(const WorldModel& wm, const BodyCommand& body_this_cycle) {
+  const Self& self = wm.self();
+  const ServerParam& sp = wm.serverParam();
+  LookCommands out;
+  // Body and position after this cycle's command.
+  AngleDeg body_next = self.body;
+  if (body_this_cycle.kind == BodyCommand::Kind::Turn)
+    body_next += AngleDeg(std::clamp(body_this_cycle.power, sp.minmoment, sp.maxmoment) /
+                          (1.0 + self.type.inertia_moment * self.vel.norm()));
+  const Vec2 self_next = self.pos + self.vel;
+
+  const double confidence = wm.ballConfidence();
+  double neck_target = 0.0;
+  if (confidence > 0.0) {
+    const Vec2 ball_next = wm.ballPositionIn(1);
+    neck_target = (directionOf(ball_next - self_next) - body_next).degrees();
+  }
+  if (confidence < 0.5) {
+    // Unsure where the ball is: alternate the neck to the two sides to widen the scan.
+    neck_target = self.neck.degrees() >= 0.0 ? -sp.maxneckang : sp.maxneckang;
+  }
+  neck_target = std::clamp(neck_target, sp.minneckang, sp.maxneckang);
+  const double moment = neck_target - self.neck.degrees();
+  if (std::fabs(moment) >= 0.5) out.turn_neck = moment;
+
+  // Narrow vision sees every cycle: good when the ball is close and its direction fits the 60-deg
+  // cone; otherwise normal, and wide while searching.
+  ViewWidth wanted = ViewWidth::Normal;
+  const double ball_dist = (wm.ball().pos - self.pos).norm();
+  const double ball_off_head =
+      std::fabs((directionOf(wm.ball().pos - self_next) - (body_next + AngleDeg(neck_target))).degrees());
+  if (confidence < 0.3) wanted = ViewWidth::Wide;
+  else if (confidence > 0.9 && ball_dist < 10.0 && ball_off_head < 20.0) wanted = ViewWidth::Narrow;
+  if (wanted != self.view_width) out.change_view = wanted;
+  return out;
+}
+
+CommandSet withLook(const WorldModel& wm, const BodyCommand& body) {
+  CommandSet set;
+  set.body = body;
+  const LookCommands look = lookAtBallAndPlay(wm, body);
+  set.turn_neck = look.turn_neck;
+  set.change_view = look.change_view;
+  return set;
+}
+
+}  // namespace pg::skills

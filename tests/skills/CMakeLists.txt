@@ -1,0 +1,5 @@
+passgrad_add_test(skills_tests
+  SOURCES
+    kick_planner_test.cpp
+    skills_test.cpp
+  LIBS skills)
