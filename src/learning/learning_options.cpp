@@ -100,8 +100,11 @@ LearningOptions loadLearningConf(const std::filesystem::path& path, LearningOpti
   return parseLearningConf(text.str(), path.string(), std::move(base));
 }
 
+// The default log sits next to the weights, so only the learn mode writes it: a random-pass or greedy
+// team started with the same weights dir must not append its episodes to the learner's curve.
 std::filesystem::path episodeLogPath(const LearningOptions& options, int unum) {
   if (options.episode_log == "none") return {};
+  if (options.episode_log.empty() && options.policy != PolicyMode::Learn) return {};
   std::string pattern = options.episode_log.empty()
                             ? (options.weights_dir / "midfielder_{unum}_episodes.csv").string()
                             : options.episode_log;

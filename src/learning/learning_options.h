@@ -24,8 +24,8 @@ struct LearningOptions {
   double temperature = 10.0;          // T while learning
   double greedy_temperature = 0.01;   // T of the greedy (evaluation) policy
   double learning_rate = 0.1;         // epsilon
-  // Episode CSV; "{unum}" is replaced by the midfielder's number; empty: <weights_dir>/
-  // midfielder_{unum}_episodes.csv; "none": no log.
+  // Episode CSV; "{unum}" is replaced by the midfielder's number; "none": no log; empty: in learn
+  // mode <weights_dir>/midfielder_{unum}_episodes.csv, in greedy and random mode no log.
   std::string episode_log;
   std::size_t save_every_episodes = 50;  // 0: save at game end only
 };

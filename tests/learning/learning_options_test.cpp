@@ -71,7 +71,14 @@ TEST(LearningOptions, CommandLineStyleOverridesAndLogPaths) {
   EXPECT_EQ(toString(PolicyMode::Greedy), "greedy");
   EXPECT_EQ(parsePolicyMode("learn"), PolicyMode::Learn);
   o.weights_dir = "w";
+  EXPECT_TRUE(episodeLogPath(o, 8).empty());  // random: no default log
+  o.policy = PolicyMode::Greedy;
+  EXPECT_TRUE(episodeLogPath(o, 8).empty());
+  o.policy = PolicyMode::Learn;
   EXPECT_EQ(episodeLogPath(o, 8), std::filesystem::path("w/midfielder_8_episodes.csv"));
+  o.policy = PolicyMode::Random;
+  o.episode_log = "r{unum}.csv";
+  EXPECT_EQ(episodeLogPath(o, 8), std::filesystem::path("r8.csv"));  // explicit: logged in any mode
   o.episode_log = "none";
   EXPECT_TRUE(episodeLogPath(o, 8).empty());
   o.episode_log = "a/{unum}/{unum}.csv";
