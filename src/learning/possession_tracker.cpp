@@ -55,17 +55,19 @@ PossessionUpdate PossessionTracker::observe(const PossessionObservation& observa
 // Referee decisions end an episode in the cycle in which the mode changes (an edge); while a restart
 // given to one team lasts, the other team's runs do not count (see handleNearest). Choice: a goal
 // of either side ends whichever episode is open (the ball is dead and the other side kicks off), as
-// do half time and time over; all three also restart the runs.
+// do half time (first_half_over or before_kick_off) and time over; all of them restart the runs.
 PossessionUpdate PossessionTracker::handlePlayMode(const PossessionObservation& observation) {
   PossessionUpdate update;
   const PlayMode mode = observation.play_mode;
   if (mode == last_mode_) return update;
   last_mode_ = mode;
   const int cycle = observation.cycle;
-  if (isGoal(mode) || mode == PlayMode::FirstHalfOver || mode == PlayMode::TimeOver) {
-    const EpisodeEnd reason = isGoal(mode)                      ? EpisodeEnd::Goal
-                              : mode == PlayMode::FirstHalfOver ? EpisodeEnd::HalfTime
-                                                                : EpisodeEnd::TimeOver;
+  // rcssserver 19 announces half time as the message "half_time" followed by before_kick_off (the
+  // first_half_over mode is not sent), so any change to before_kick_off is a period break too.
+  if (isDeadBall(mode)) {
+    const EpisodeEnd reason = isGoal(mode)                   ? EpisodeEnd::Goal
+                              : mode == PlayMode::TimeOver ? EpisodeEnd::TimeOver
+                                                           : EpisodeEnd::HalfTime;
     update.ended = close(cycle, reason);
     return update;
   }

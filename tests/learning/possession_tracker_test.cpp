@@ -159,6 +159,24 @@ TEST(PossessionTracker, HalfTimeAndTimeOverEndItAndRestartTheRuns) {
   EXPECT_EQ(s.ended[1].length(), 6000 - 3001);
 }
 
+TEST(PossessionTracker, HalfTimeAsTheRealServerAnnouncesIt) {
+  // rcssserver 19: "half_time" then before_kick_off with the clock stopped at 3000, then kick_off_r.
+  Script s;
+  s.cycles(2950, 2999, U);
+  s.referee(3000, PlayMode::BeforeKickOff, U);
+  ASSERT_EQ(s.ended.size(), 1u);
+  EXPECT_EQ(s.ended[0].reason, EpisodeEnd::HalfTime);
+  EXPECT_EQ(s.ended[0].length(), 50);
+  for (int i = 0; i < 100; ++i) s.at(3000, U);  // the break: stoppage cycles
+  s.referee(3000, PlayMode::KickOffRight, T);  // still the stopped cycle: does not count
+  s.cycles(3001, 3005, T);
+  EXPECT_EQ(s.began.size(), 1u);
+  s.referee(3006, PlayMode::PlayOn, T);
+  ASSERT_EQ(s.began.size(), 2u);
+  EXPECT_EQ(s.began[1].team, Team::Them);
+  EXPECT_EQ(s.began[1].begin, 3001);
+}
+
 TEST(PossessionTracker, StoppageCyclesNeitherCountNorBreakARun) {
   Script s;
   s.cycles(100, 102, U);
