@@ -9,3 +9,9 @@ passgrad_add_test(server_log_test
 passgrad_add_test(server_sensors_test
   SOURCES message_buffer_test.cpp see_samples_test.cpp
   LIBS server_sensors)
+
+if(TARGET server_app)
+  passgrad_add_test(server_protocol_test
+    SOURCES protocol_test.cpp
+    LIBS server_app)
+endif()

@@ -1,0 +1,62 @@
+#include "server/net/scripted_players.h"
+
+#include <poll.h>
+
+namespace pg::server {
+
+std::optional<std::string> ScriptedPlayers::connect(int port, const std::string& team, int count, int version) {
+  for (int i = 0; i < count; ++i) {
+    auto p = std::make_unique<ScriptedPlayer>();
+    if (!p->client.ok()) return "cannot open a client socket";
+    p->team = team;
+    p->client.sendTo("(init " + team + " (version " + std::to_string(version) + ")" + (i == 0 ? " (goalie)" : "") + ")",
+                     port);
+    const auto reply = p->client.receive(std::chrono::milliseconds(5000));
+    if (!reply) return "no reply to init of " + team + " #" + std::to_string(i + 1);
+    if (reply->rfind("(init ", 0) != 0) return "init refused: " + *reply;
+    p->side = (*reply)[6];
+    p->unum = std::atoi(reply->c_str() + 8);
+    // The rest of the welcome: parameters, types, (ok synch_see).
+    for (;;) {
+      const auto m = p->client.receive(std::chrono::milliseconds(5000));
+      if (!m) return "welcome of " + team + " #" + std::to_string(i + 1) + " incomplete";
+      if (*m == "(ok synch_see)") break;
+    }
+    players_.push_back(std::move(p));
+  }
+  return std::nullopt;
+}
+
+long ScriptedPlayers::serve(const Script& script, std::chrono::milliseconds idle, const std::function<bool()>& stop) {
+  std::vector<pollfd> fds;
+  for (const auto& p : players_) fds.push_back({p->client.fd(), POLLIN, 0});
+  long answered = 0;
+  while (!(stop && stop())) {
+    const int ready = ::poll(fds.data(), fds.size(), static_cast<int>(idle.count()));
+    if (ready <= 0) break;
+    for (std::size_t i = 0; i < fds.size(); ++i) {
+      if (!(fds[i].revents & POLLIN)) continue;
+      ScriptedPlayer& p = *players_[i];
+      while (auto m = p.client.receiveNow()) {
+        if (m->rfind("(think)", 0) == 0) {
+          p.client.send(script ? script(p, p.thinks) + "(done)" : std::string("(done)"));
+          ++p.thinks;
+          ++answered;
+        } else if (m->rfind("(sense_body ", 0) == 0) {
+          ++p.sense_bodies;
+          p.last_sense_body = std::move(*m);
+        } else if (m->rfind("(see ", 0) == 0) {
+          ++p.sees;
+          p.last_see = std::move(*m);
+        } else if (m->rfind("(hear ", 0) == 0) {
+          ++p.hears;
+        } else if (m->rfind("(error", 0) == 0) {
+          ++p.errors;
+        }
+      }
+    }
+  }
+  return answered;
+}
+
+}  // namespace pg::server

@@ -1,0 +1,254 @@
+// The UDP protocol of soccer_server against the real rcssserver trace (session-v19.log): handshake
+// order and content, error strings, synch-mode think/done, see and sense_body grammar.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+
+#include "common/params/param_io.h"
+#include "common/sexp/sexp_reader.h"
+#include "server/net/udp_client.h"
+#include "test_server.h"
+
+namespace pg::server {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::TestServer;
+
+// First `recv` text of connection 1 that starts with `prefix` in the real session.
+std::string fixtureMessage(const std::string& prefix) {
+  std::ifstream in(std::string(PASSGRAD_TEST_DATA_DIR) + "/rcssserver-19/session-v19.log");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("recv ", 0) != 0) continue;
+    const std::string text = line.substr(line.find(' ', 5) + 1);
+    if (text.rfind(prefix, 0) == 0) return text;
+  }
+  return {};
+}
+
+// The names of the (name value) children, in order.
+std::vector<std::string> entryNames(const std::string& message) {
+  sexp::Document doc;
+  EXPECT_FALSE(doc.parse(message)) << message.substr(0, 80);
+  std::vector<std::string> names;
+  for (sexp::Node n = doc.top().first().next(); n.valid(); n = n.next()) names.emplace_back(n.head());
+  return names;
+}
+
+// The structure of a message: list heads and atom kinds, numbers replaced by '#'.
+std::string shape(sexp::Node n) {
+  if (!n.isList()) {
+    if (n.isString()) return "\"s\"";
+    return n.toDouble() ? "#" : std::string(n.text());
+  }
+  std::string out = "(";
+  bool first = true;
+  for (sexp::Node c : n) {
+    if (!first) out += ' ';
+    out += shape(c);
+    first = false;
+  }
+  return out + ")";
+}
+
+std::string shapeOf(const std::string& text) {
+  sexp::Document doc;
+  if (doc.parse(text)) return "<unparsable>";
+  return shape(doc.top());
+}
+
+std::vector<std::string> receiveAll(UdpClient& c, std::chrono::milliseconds timeout = 300ms) {
+  std::vector<std::string> out;
+  while (auto m = c.receive(timeout)) out.push_back(*m);
+  return out;
+}
+
+// Reads until a datagram starting with `prefix`, returning everything read on the way.
+std::vector<std::string> receiveUntil(UdpClient& c, const std::string& prefix, std::chrono::milliseconds timeout = 3000ms) {
+  std::vector<std::string> out;
+  while (auto m = c.receive(timeout)) {
+    out.push_back(*m);
+    if (m->rfind(prefix, 0) == 0) break;
+  }
+  return out;
+}
+
+const std::vector<std::string> kSynch = {"server::synch_mode=true"};
+
+TEST(Protocol, InitHandshakeMatchesTheRealServer) {
+  TestServer server(kSynch);
+  UdpClient c;
+  c.sendTo("(init Alpha (version 19))", server.port());
+  auto welcome = receiveUntil(c, "(ok synch_see)");
+  ASSERT_EQ(welcome.size(), 1u + 1 + 1 + 18 + 1);
+  EXPECT_EQ(welcome[0], "(init l 1 before_kick_off)");
+  EXPECT_NE(c.lastSourcePort(), server.port()) << "replies must come from the client's own socket";
+  EXPECT_EQ(entryNames(welcome[1]), entryNames(fixtureMessage("(server_param ")));
+  EXPECT_EQ(entryNames(welcome[1]).size(), 200u);
+  EXPECT_EQ(welcome[1], serializeServerParam(server.app().simulation().serverParam(), 19));
+  EXPECT_EQ(entryNames(welcome[2]), entryNames(fixtureMessage("(player_param ")));
+  for (int id = 0; id < 18; ++id) {
+    const std::string& t = welcome[static_cast<std::size_t>(3 + id)];
+    EXPECT_EQ(t.rfind("(player_type (id " + std::to_string(id) + ")", 0), 0u) << t;
+    EXPECT_EQ(entryNames(t), entryNames(fixtureMessage("(player_type ")));
+  }
+  EXPECT_EQ(welcome.back(), "(ok synch_see)");
+  // A second player of the same team, then the first sensors.
+  UdpClient goalie;
+  goalie.sendTo("(init Alpha (version 18) (goalie))", server.port());
+  const auto w2 = receiveUntil(goalie, "(ok synch_see)");
+  ASSERT_FALSE(w2.empty());
+  EXPECT_EQ(w2[0], "(init l 2 before_kick_off)");
+  EXPECT_NE(goalie.lastSourcePort(), c.serverPort());
+  const auto sensors = receiveUntil(c, "(think)");
+  ASSERT_GE(sensors.size(), 2u);
+  EXPECT_EQ(shapeOf(sensors[sensors.size() - 2]), shapeOf(fixtureMessage("(sense_body ")));
+}
+
+TEST(Protocol, BadInitsGetTheRealServersErrors) {
+  TestServer server(kSynch);
+  UdpClient bad;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"(init Alpha (version 99))", "(error no_more_player_or_goalie_or_illegal_client_version)"},
+      {"(init Alpha (version 17))", "(error no_more_player_or_goalie_or_illegal_client_version)"},
+      {"(init !bad (version 19))", "(error illegal_teamname)"},
+      {"(init ThisTeamNameIsTooLong (version 19))", "(error illegal_teamname_or_too_long_teamname)"},
+      {"(hello)", "(error unknown_command)"},
+      {"(reconnect Zeta 1)", "(error no_such_team_or_player)"},
+  };
+  for (const auto& [send, want] : cases) {
+    bad.sendTo(send, server.port());
+    const auto reply = bad.receive(2000ms);
+    ASSERT_TRUE(reply) << send;
+    EXPECT_EQ(*reply, want) << send;
+    EXPECT_EQ(bad.lastSourcePort(), server.port());
+  }
+  // Alpha (claimed above by the failed inits) and Beta fill both sides; a third name is refused.
+  UdpClient beta, gamma;
+  beta.sendTo("(init Beta (version 19))", server.port());
+  ASSERT_TRUE(beta.receive(2000ms));
+  gamma.sendTo("(init Gamma (version 19))", server.port());
+  const auto no_team = receiveUntil(gamma, "(error");
+  ASSERT_FALSE(no_team.empty());
+  EXPECT_EQ(no_team.back(), "(error no_more_team)");
+}
+
+TEST(Protocol, CommandErrorsWarningsAndInitPortMisuse) {
+  TestServer server(kSynch);
+  UdpClient c;
+  c.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(c, "(think)");
+  c.send("(dash)");
+  c.send("(done)");
+  auto got = receiveUntil(c, "(think)");
+  EXPECT_NE(std::find(got.begin(), got.end(), "(error illegal_command_form)"), got.end());
+  c.send("(turn_neck -10)(done)", /*terminate=*/false);
+  got = receiveUntil(c, "(think)");
+  EXPECT_NE(std::find(got.begin(), got.end(), "(warning message_not_null_terminated)"), got.end());
+  c.sendTo("(turn_neck 0)", server.port());
+  c.send("(done)");
+  got = receiveUntil(c, "(think)");
+  EXPECT_NE(std::find(got.begin(), got.end(), "(error only_init_allowed_on_init_port)"), got.end());
+}
+
+TEST(Protocol, SynchModeSeeScheduleFollowsTheViewWidth) {
+  TestServer server(kSynch);
+  UdpClient c;
+  c.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(c, "(think)");
+  // Count sees per think phase for each width.
+  const auto seesOver = [&](const std::string& first_commands, int cycles) {
+    int sees = 0;
+    for (int k = 0; k < cycles; ++k) {
+      c.send((k == 0 ? first_commands : std::string()) + "(done)");
+      for (const auto& m : receiveUntil(c, "(think)")) sees += m.rfind("(see ", 0) == 0 ? 1 : 0;
+    }
+    return sees;
+  };
+  EXPECT_EQ(seesOver("(change_view narrow)", 6), 6);
+  EXPECT_EQ(seesOver("(change_view wide)", 12), 4);
+  EXPECT_EQ(seesOver("(change_view normal)", 12), 6);
+}
+
+TEST(Protocol, SeeAndSenseBodyHaveTheFixtureStructure) {
+  TestServer server({"server::synch_mode=true"});
+  UdpClient a, b;
+  a.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(a, "(ok synch_see)");
+  b.sendTo("(init Beta (version 19))", server.port());
+  receiveUntil(b, "(ok synch_see)");
+  a.send("(move -10 0)(done)");
+  b.send("(move -15 -10)(done)");  // mirrored: global (15, 10)
+  std::vector<std::string> sees;
+  for (int k = 0; k < 4; ++k) {
+    for (const auto& m : receiveUntil(a, "(think)")) {
+      if (m.rfind("(see ", 0) == 0) sees.push_back(m);
+      if (m.rfind("(sense_body ", 0) == 0) {
+        EXPECT_EQ(shapeOf(m), shapeOf(fixtureMessage("(sense_body "))) << m;
+      }
+    }
+    receiveUntil(b, "(think)");
+    a.send("(done)");
+    b.send("(done)");
+  }
+  ASSERT_FALSE(sees.empty());
+  // Standing at (-10, 0) facing 0 with the opponent at (15, 10): the flags and the player as the real
+  // server showed them in see-samples.log sample 1.
+  const std::string& see = sees.back();
+  EXPECT_NE(see.find("((f c) 10 0 0 0)"), std::string::npos) << see;
+  // 27.1 m: the unum fades at random between 20 and 40 m (both forms occur on the real server).
+  EXPECT_TRUE(see.find("((p \"Beta\" 1) 27.1 22 0 0 0 0)") != std::string::npos ||
+              see.find("((p \"Beta\") 27.1 22)") != std::string::npos)
+      << see;
+  EXPECT_NE(see.find("((l r) 62.8 90)"), std::string::npos) << see;
+  EXPECT_NE(shapeOf(see), "<unparsable>");
+}
+
+TEST(Protocol, MalformedDatagramsNeverStallTheServer) {
+  TestServer server(kSynch);
+  UdpClient c, junk;
+  c.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(c, "(think)");
+  const std::vector<std::string> garbage = {"", "(", ")", "((((((((((", std::string(8500, '('), "\xff\xfe\x00\x01",
+                                            "(init", "(init Alpha (version", "(reconnect", "(dispinit version 5)",
+                                            "(move 1e999 -1e999)", "(say \"unterminated", std::string("a\0b", 3)};
+  for (const auto& g : garbage) {
+    junk.sendTo(g, server.port());
+    junk.sendTo(g, server.trainerPort());
+    c.send(g);
+  }
+  c.send("(done)");
+  // The server still runs its cycles and answers a fresh client.
+  EXPECT_FALSE(receiveUntil(c, "(think)").empty());
+  c.send("(done)");
+  const auto again = receiveUntil(c, "(think)");
+  ASSERT_FALSE(again.empty());
+  EXPECT_EQ(again.back(), "(think)");
+  UdpClient late;
+  late.sendTo("(init Alpha (version 19))", server.port());
+  const auto reply = late.receive(2000ms);
+  ASSERT_TRUE(reply);
+  EXPECT_EQ(*reply, "(init l 2 before_kick_off)");
+}
+
+TEST(Protocol, TrainerNeedsCoachModeAndThenGetsParameters) {
+  {
+    TestServer server(kSynch);
+    UdpClient t;
+    t.sendTo("(init (version 19))", server.trainerPort());
+    const auto r = t.receive(2000ms);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(*r, "(error connected_offline_coach_without_coach_mode)");
+  }
+  TestServer server({"server::synch_mode=true", "server::coach_w_referee=true"});
+  UdpClient t;
+  t.sendTo("(init (version 19))", server.trainerPort());
+  const auto welcome = receiveAll(t, 500ms);
+  ASSERT_EQ(welcome.size(), 1u + 1 + 1 + 18);
+  EXPECT_EQ(welcome[0], "(init ok)");
+  EXPECT_NE(t.lastSourcePort(), server.trainerPort());
+}
+
+}  // namespace
+}  // namespace pg::server
