@@ -13,6 +13,13 @@ if(TARGET agent)
   set_source_files_properties(server_connection_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 endif()
 
+# The sense-think-act loop against a scripted server replaying real-server datagrams.
+if(TARGET player)
+  passgrad_add_test(agent_loop_test SOURCES player_loop_test.cpp LIBS agent)
+  target_compile_definitions(agent_loop_test PRIVATE PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_source_files_properties(player_loop_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+endif()
+
 # One short game against our own server (label "integration"; about 10-30 s).
 if(TARGET player AND TARGET soccer_server)
   passgrad_add_test(agent_game_test SOURCES game_integration_test.cpp LABELS integration)
