@@ -98,13 +98,10 @@ PossessionUpdate PossessionTracker::handleNearest(const PossessionObservation& o
     return update;
   }
   const Team team = teamOf(observation.nearest);
-  // Choice: during a restart awarded to the other team the ball is theirs, so this team cannot begin
-  // to keep it, however near its players stand.
+  // Choice: during a restart awarded to the other team the ball is theirs, so a player of this team
+  // standing nearest to it neither begins a run of this team nor breaks the other team's run.
   const Side other_side = team == Team::Us ? opposite(observation.our_side) : observation.our_side;
-  if (ballAwardedTo(observation.play_mode, other_side)) {
-    run_.reset();
-    return update;
-  }
+  if (ballAwardedTo(observation.play_mode, other_side)) return update;
   if (!run_ || run_->team != team) run_ = Run{team, cycle};
   // Cycles start..cycle are cycle - start + 1 consecutive cycles; "more than five" means >= 6.
   if (keeper_ != team && cycle - run_->start >= kKeepCycles) {

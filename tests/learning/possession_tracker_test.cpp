@@ -109,6 +109,20 @@ TEST(PossessionTracker, RefereeAwardToTheOpponentEndsOurEpisode) {
   }
 }
 
+TEST(PossessionTracker, DuringOurRestartTheirNearestPlayerDoesNotCount) {
+  Script s;
+  s.cycles(1, 3, T);
+  s.referee(4, PlayMode::GoalKickLeft, T);  // our goal kick; their forward stands nearest
+  s.cycles(5, 20, T);
+  EXPECT_TRUE(s.began.empty());
+  s.cycles(21, 25, U);  // our keeper takes the ball: a run of ours from 21
+  s.cycles(26, 28, T);  // still our goal kick: their nearest forward does not break it
+  s.referee(29, PlayMode::PlayOn, U);
+  ASSERT_EQ(s.began.size(), 1u);
+  EXPECT_EQ(s.began[0].team, Team::Us);
+  EXPECT_EQ(s.began[0].begin, 21);
+}
+
 TEST(PossessionTracker, EveryKindOfAwardToThemEndsIt) {
   for (PlayMode theirs : {PlayMode::KickInRight, PlayMode::FreeKickRight, PlayMode::CornerKickRight,
                           PlayMode::GoalKickRight, PlayMode::KickOffRight, PlayMode::OffsideLeft,
