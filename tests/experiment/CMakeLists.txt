@@ -1,0 +1,15 @@
+# Stand-ins for the server and the player, so the game runner and the series run end to end in tests.
+add_executable(experiment_fake_server fake_server.cpp)
+add_executable(experiment_fake_player fake_player.cpp)
+set_target_properties(experiment_fake_server experiment_fake_player PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+passgrad_add_test(experiment_test
+  SOURCES statistics_test.cpp results_test.cpp final_score_test.cpp episode_log_test.cpp
+          command_line_test.cpp series_test.cpp play_end_to_end_test.cpp
+  LIBS experiment)
+add_dependencies(experiment_test experiment_fake_server experiment_fake_player)
+target_compile_definitions(experiment_test PRIVATE
+  EXPERIMENT_FAKE_SERVER="$<TARGET_FILE:experiment_fake_server>"
+  EXPERIMENT_FAKE_PLAYER="$<TARGET_FILE:experiment_fake_player>"
+  EXPERIMENT_BINARY="$<TARGET_FILE:experiment_main>")

@@ -1,0 +1,69 @@
+// A stand-in for the player in the experiment tests. It sends (init TEAM ...) to the server port and,
+// as a learning midfielder (numbers 6..9, taken from the seed the experiment derives per player),
+// adds one to the game count in its weights file and appends one episode row at once, as a player
+// that saves during the game would. Then it waits until the server has gone.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <thread>
+
+namespace {
+
+bool portFree(int port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+  ::close(fd);
+  return free;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::map<std::string, std::string> options;
+  for (int i = 1; i + 1 < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--", 0) == 0 && std::string(argv[i + 1]).rfind("--", 0) != 0) options[arg] = argv[++i];
+  }
+  const int port = std::stoi(options.at("--port"));
+  const int unum = static_cast<int>(std::stoull(options.at("--seed")) % 50);
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const std::string init = "(init " + options.at("--team") + " (version 19))";
+  ::sendto(fd, init.data(), init.size(), 0, reinterpret_cast<sockaddr*>(&address), sizeof address);
+
+  if (options["--policy"] == "learn" && unum >= 6 && unum <= 9) {
+    const std::filesystem::path dir = options.at("--weights");
+    std::filesystem::create_directories(dir);
+    const auto file = dir / ("midfielder_" + std::to_string(unum) + ".weights");
+    int games = 0;
+    std::ifstream(file) >> games;
+    std::ofstream(file.string() + ".tmp") << games + 1 << "\n";
+    std::filesystem::rename(file.string() + ".tmp", file);
+    std::string log = options.at("--episode-log");
+    log.replace(log.find("{unum}"), 6, std::to_string(unum));
+    const bool fresh = !std::filesystem::exists(log);
+    std::ofstream out(log, std::ios::app);
+    if (fresh) out << "episode,begin,end,L,r,decisions,w1,w2,w3,w4,w5\n";
+    const double w = games + 1;
+    out << games + 1 << ",0,10,10," << -1.0 / (games + 2) << ",1," << w << ',' << 2 * w << ',' << 3 * w << ','
+        << 4 * w << ',' << 5 * w << "\n";
+  }
+  const auto limit = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!portFree(port) && std::chrono::steady_clock::now() < limit)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  return 0;
+}

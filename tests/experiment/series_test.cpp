@@ -1,0 +1,217 @@
+// The game runner and the series, end to end with stand-in server and player programs: scores,
+// timeouts, interruption, sides, resuming a killed learning run without losing or doubling anything.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "experiment/logs/episode_log.h"
+#include "experiment/results/results_file.h"
+#include "experiment/run/child_process.h"
+#include "experiment/run/game_runner.h"
+#include "experiment/series/evaluation_series.h"
+#include "experiment/series/learning_series.h"
+#include "experiment/util/files.h"
+#include "temp_dir.h"
+
+namespace pg::experiment {
+namespace fs = std::filesystem;
+namespace {
+
+GameSettings fakeSettings(const fs::path& root) {
+  GameSettings s;
+  s.server = EXPERIMENT_FAKE_SERVER;
+  s.player = EXPERIMENT_FAKE_PLAYER;
+  s.working_dir = root;
+  s.half_time = 10.0;
+  s.timeout = std::chrono::seconds(20);
+  return s;
+}
+
+GameSpec fakeGame(const fs::path& dir, std::uint64_t seed) {
+  GameSpec spec;
+  spec.server = EXPERIMENT_FAKE_SERVER;
+  spec.player = EXPERIMENT_FAKE_PLAYER;
+  spec.working_dir = dir;
+  spec.left.name = "Alpha";
+  spec.right.name = "Beta";
+  spec.seed = seed;
+  spec.out_dir = dir / "game";
+  spec.timeout = std::chrono::seconds(20);
+  return spec;
+}
+
+int weightsCount(const fs::path& dir, int unum) {
+  int games = -1;
+  std::istringstream(readTextFile(dir / ("midfielder_" + std::to_string(unum) + ".weights"))) >> games;
+  return games;
+}
+
+TEST(ServerArguments, CarryTheFixedOptionsAndPorts) {
+  GameSpec spec;
+  spec.server = "/x/soccer_server";
+  spec.seed = 42;
+  spec.half_time = 10.0;
+  spec.out_dir = "/runs/g";
+  PortAllocator allocator(30000, 30100);
+  const PortLease ports = allocator.acquire();
+  const auto args = serverArguments(spec, ports);
+  const auto has = [&](const std::string& a) { return std::find(args.begin(), args.end(), a) != args.end(); };
+  EXPECT_TRUE(has("server::port=" + std::to_string(ports.playerPort())));
+  EXPECT_TRUE(has("server::coach_port=" + std::to_string(ports.playerPort() + 1)));
+  EXPECT_TRUE(has("server::olcoach_port=" + std::to_string(ports.playerPort() + 2)));
+  for (const char* a : {"server::synch_mode=true", "server::auto_mode=true", "server::nr_extra_halfs=0",
+                        "server::penalty_shoot_outs=false", "server::game_log_dir=/runs/g",
+                        "server::text_log_dir=/runs/g", "player::random_seed=42", "server::half_time=10", "--seed"})
+    EXPECT_TRUE(has(a)) << a;
+  spec.server = "/usr/local/bin/rcssserver";  // a real server gets no --seed
+  const auto real_args = serverArguments(spec, ports);
+  EXPECT_EQ(std::count(real_args.begin(), real_args.end(), "--seed"), 0);
+}
+
+TEST(PlayerArguments, GoalieFirstAndPolicyOptions) {
+  TeamSetup team{"PGLearn", "learn", fs::path("/w"), 10.0, 0.1, std::string("/e/mf_{unum}.csv"), {"--x", "y"}};
+  const auto goalie = playerArguments(team, 6000, 0, 5);
+  const std::vector<std::string> expected = {"--host", "127.0.0.1", "--port", "6000", "--team", "PGLearn", "--goalie",
+                                             "--seed", "5", "--policy", "learn", "--weights", "/w", "--temperature",
+                                             "10", "--learning-rate", "0.1", "--episode-log", "/e/mf_{unum}.csv",
+                                             "--x", "y"};
+  EXPECT_EQ(goalie, expected);
+  const auto field_player = playerArguments(team, 6000, 3, 5);
+  EXPECT_EQ(std::count(field_player.begin(), field_player.end(), "--goalie"), 0);
+}
+
+TEST(PortAllocator, HandsOutDistinctFreeTriples) {
+  PortAllocator allocator(31000, 31030);
+  const PortLease a = allocator.acquire();
+  const PortLease b = allocator.acquire();
+  EXPECT_NE(a.playerPort(), b.playerPort());
+  EXPECT_GE(std::abs(a.playerPort() - b.playerPort()), 3);
+  EXPECT_TRUE(udpPortFree(a.coachPort()));
+}
+
+TEST(ChildProcess, StopsTheWholeGroupAndReportsMissingPrograms) {
+  const TempDir dir;
+  ChildProcess sleeper(LaunchSpec{"/bin/sh", {"-c", "sleep 30 & sleep 30"}, dir.path() / "out.log", {}, {}});
+  EXPECT_TRUE(sleeper.running());
+  sleeper.stop(std::chrono::milliseconds(200));
+  EXPECT_FALSE(sleeper.running());
+  EXPECT_EQ(::kill(-sleeper.pid(), 0), -1);  // no process of the group is left
+  EXPECT_THROW(ChildProcess(LaunchSpec{dir.path() / "missing", {}, dir.path() / "out.log", {}, {}}),
+               std::runtime_error);
+}
+
+TEST(PlayGame, ReadsTheScoreFromTheGameLog) {
+  const TempDir dir;
+  PortAllocator ports(defaultFirstPort(), 60000);
+  const GameOutcome outcome = playGame(fakeGame(dir.path(), 7), ports, [] { return false; });
+  EXPECT_EQ(outcome.score_source, "rcg");
+  EXPECT_EQ(outcome.score.left_team, "Alpha");
+  EXPECT_EQ(outcome.score.right_team, "Beta");
+  EXPECT_EQ(outcome.score.left_score, 7 % 3);
+  EXPECT_EQ(outcome.score.right_score, (7 / 3) % 3);
+  EXPECT_EQ(outcome.score.cycle, 6000);
+  EXPECT_EQ(outcome.players_killed, 0);
+  ASSERT_TRUE(outcome.rcg);
+  EXPECT_NE(readTextFile(dir.path() / "game" / "server.log").find("22 players"), std::string::npos);
+}
+
+TEST(PlayGame, TimeoutStopsEverything) {
+  const TempDir dir;
+  PortAllocator ports(defaultFirstPort(), 60000);
+  GameSpec spec = fakeGame(dir.path(), 1);
+  spec.extra_server_args = {"fake::hang=true"};
+  spec.timeout = std::chrono::seconds(3);
+  EXPECT_THROW(playGame(spec, ports, [] { return false; }), GameError);
+  // The server held the port; after the clean stop it is free again.
+  const std::string log = readTextFile(dir.path() / "game" / "server.log");
+  EXPECT_NE(log.find("22 players"), std::string::npos) << log;
+}
+
+TEST(PlayGame, StopRequestInterrupts) {
+  const TempDir dir;
+  PortAllocator ports(defaultFirstPort(), 60000);
+  GameSpec spec = fakeGame(dir.path(), 1);
+  spec.extra_server_args = {"fake::hang=true"};
+  const auto start = std::chrono::steady_clock::now();
+  const auto stop = [start] { return std::chrono::steady_clock::now() - start > std::chrono::seconds(3); };
+  EXPECT_THROW(playGame(spec, ports, stop), GameInterrupted);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+}
+
+TEST(LearningSeries, ResumesAfterAFailedGameWithoutLosingOrDoubling) {
+  const TempDir dir;
+  PortAllocator ports(defaultFirstPort(), 60000);
+  LearningConfig config;
+  config.out = dir.path() / "run";
+  config.games = 3;
+  config.seed = 0;
+  config.checkpoints = {1, 3};
+  config.game = fakeSettings(dir.path());
+  config.game.attempts = 1;
+  config.game.timeout = std::chrono::seconds(4);
+  // Game 2 (seed 2) never ends: the run stops there, as if killed, after its players saved once.
+  config.game.server_args = {"fake::hang_seed=2"};
+  std::ostringstream log;
+  EXPECT_THROW(runLearning(config, ports, log), GameError);
+  const LearningLayout layout(config.out);
+  EXPECT_EQ(loadResults(layout.results(), learningCsvHeader()).records.size(), 1u);
+  EXPECT_EQ(weightsCount(layout.weights(), 8), 2);  // the half-played game 2 left its mark...
+  EXPECT_EQ(weightsCount(layout.checkpoint(1), 8), 1);
+
+  config.game.server_args.clear();
+  const auto records = runLearning(config, ports, log);
+  ASSERT_EQ(records.size(), 3u);
+  for (int unum = 6; unum <= 9; ++unum) {
+    EXPECT_EQ(weightsCount(layout.weights(), unum), 3) << unum;  // ...which the resume took back
+    EXPECT_EQ(readEpisodeLog(layout.episodes() / ("mf_" + std::to_string(unum) + ".csv")).size(), 3u);
+  }
+  EXPECT_EQ(weightsCount(layout.checkpoint(1), 8), 1);
+  EXPECT_EQ(weightsCount(layout.checkpoint(3), 8), 3);
+  EXPECT_EQ(records[0].subject_side, Side::Left);
+  EXPECT_EQ(records[0].left_team, "PGLearn");
+  EXPECT_EQ(records[1].right_team, "PGLearn");
+  EXPECT_EQ(records[1].seed, 2u);
+  EXPECT_NE(log.str().find("put back"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("game 3 of 3: PGLearn "), std::string::npos) << log.str();
+  // The text logs of series games are not kept, the game logs are.
+  EXPECT_FALSE(fs::exists(gameFolder(config.out, "learn", 3) / "fake.rcl"));
+  EXPECT_TRUE(findGameLog(gameFolder(config.out, "learn", 3)));
+
+  // Nothing is left to play.
+  std::ostringstream again;
+  EXPECT_EQ(runLearning(config, ports, again).size(), 3u);
+  EXPECT_EQ(again.str().find("game "), std::string::npos) << again.str();
+}
+
+TEST(EvaluationSeries, ParallelGamesAlternateSidesAndResume) {
+  const TempDir dir;
+  PortAllocator ports(defaultFirstPort(), 60000);
+  fs::create_directories(dir.path() / "weights");
+  std::ofstream(dir.path() / "weights" / "midfielder_8.weights") << "5\n";
+  EvaluationConfig config;
+  config.out = dir.path() / "eval";
+  config.weights = dir.path() / "weights";
+  config.games = 4;
+  config.jobs = 2;
+  config.seed = 0;
+  config.game = fakeSettings(dir.path());
+  std::ostringstream log;
+  const auto records = runEvaluation(config, ports, log);
+  ASSERT_EQ(records.size(), 4u);
+  for (const GameRecord& r : records) {
+    EXPECT_EQ(r.subject_side, r.game % 2 == 1 ? Side::Left : Side::Right);
+    EXPECT_EQ(r.subject_side == Side::Left ? r.left_team : r.right_team, "PGEval");
+    EXPECT_EQ(r.seed, 100000u + static_cast<unsigned>(r.game));
+    EXPECT_EQ(r.left_score, static_cast<int>(r.seed % 3));
+  }
+  // The evaluated weights were copied, and the greedy team did not change them.
+  EXPECT_EQ(weightsCount(config.out / "weights", 8), 5);
+  std::ostringstream again;
+  EXPECT_EQ(runEvaluation(config, ports, again).size(), 4u);
+  EXPECT_EQ(again.str().find("game "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pg::experiment
