@@ -15,3 +15,8 @@ if(TARGET server_app)
     SOURCES protocol_test.cpp
     LIBS server_app)
 endif()
+if(TARGET server_app)
+  passgrad_add_test(server_game_test
+    SOURCES game_test.cpp
+    LIBS server_app)
+endif()

@@ -1,0 +1,118 @@
+// Whole games through UDP: 22 scripted clients in synch + auto mode play a short game that ends with
+// time_over and a RESULT line; the same seed and the same clients give the same game log.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "server/log/rcg_reader.h"
+#include "server/net/scripted_players.h"
+#include "test_server.h"
+
+namespace pg::server {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::TestServer;
+
+// Deterministic commands: one forward of each team kicks off and keeps kicking; the others run about.
+std::string script(const ScriptedPlayer& p, int think) {
+  if (think == 0) {
+    if (p.unum == 10) return "(move -0.6 0)";
+    return "(move " + std::to_string(-5 - 3 * p.unum) + " " + std::to_string(-20 + 4 * p.unum) + ")";
+  }
+  // Kick only from cycle 3 on, so that the kick-off mode is recorded before play_on.
+  const int time = p.last_sense_body.size() > 12 ? std::atoi(p.last_sense_body.c_str() + 12) : 0;
+  if (p.unum == 10 && time >= 3)
+    return think % 3 == 0 ? "(dash 70)" : "(kick 60 " + std::to_string((think * 37) % 90 - 45) + ")";
+  switch ((think + p.unum) % 4) {
+    case 0: return "(dash 100)";
+    case 1: return "(turn " + std::to_string(15 * p.unum - 80) + ")";
+    case 2: return "(dash 60 " + std::to_string(10 * p.unum) + ")(turn_neck 20)";
+    default: return time >= 3 ? "(kick 80 10)" : "(turn 5)";
+  }
+}
+
+struct GameRun {
+  std::string out;
+  std::string rcg_path;
+  int exit_code = 0;
+  long thinks = 0;
+};
+
+GameRun playGame(const std::filesystem::path& dir, std::uint64_t seed) {
+  std::filesystem::create_directories(dir);
+  TestServer server({"server::synch_mode=true", "server::auto_mode=true", "server::half_time=10",
+                     "server::nr_extra_halfs=0", "server::kick_off_wait=5", "server::connect_wait=1000",
+                     "server::game_over_wait=3", "server::game_logging=true", "server::game_log_dated=false",
+                     "server::game_log_dir=" + dir.string(), "--seed", std::to_string(seed), "--pregame-pause-ms",
+                     "100"});
+  ScriptedPlayers players;
+  if (auto e = players.connect(server.port(), "Alpha", 11)) ADD_FAILURE() << *e;
+  if (auto e = players.connect(server.port(), "Beta", 11)) ADD_FAILURE() << *e;
+  GameRun run;
+  run.thinks = players.serve(script, 400ms);
+  server.join();
+  run.out = server.out();
+  run.exit_code = server.exitCode();
+  run.rcg_path = server.app().finalGameLog();
+  return run;
+}
+
+std::vector<std::string> linesWithoutMessages(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  // The result message carries the wall-clock date and server_param the log directory.
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("(msg ", 0) != 0 && line.rfind("(server_param ", 0) != 0) out.push_back(line);
+  return out;
+}
+
+class GameTest : public ::testing::Test {
+ protected:
+  void TearDown() override { std::filesystem::remove_all(root_); }
+  std::filesystem::path root_ = std::filesystem::temp_directory_path() / ("pg_game_" + std::to_string(::getpid()));
+};
+
+TEST_F(GameTest, ShortGameWith22ClientsEndsWithTimeOverAndAResult) {
+  const GameRun run = playGame(root_ / "a", 11);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("RESULT Alpha "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find(" Beta\n"), std::string::npos) << run.out;
+  EXPECT_GE(run.thinks, 22L * 200);
+  std::string error;
+  const auto log = readRcg(run.rcg_path, &error);
+  ASSERT_TRUE(log) << error;
+  ASSERT_FALSE(log->playmodes.empty());
+  EXPECT_EQ(log->playmodes.front(), (std::pair<int, std::string>{1, "kick_off_l"}));
+  EXPECT_EQ(log->playmodes.back(), (std::pair<int, std::string>{200, "time_over"}));
+  EXPECT_GE(log->shows.size(), 199u);
+  EXPECT_EQ(log->shows.back().time, 200);
+  ASSERT_FALSE(log->teams.empty());
+  const TeamRecord& final_score = log->teams.back();
+  const std::string result = "RESULT Alpha " + std::to_string(final_score.left_score) + " " +
+                             std::to_string(final_score.right_score) + " Beta";
+  EXPECT_NE(run.out.find(result), std::string::npos) << run.out;
+  // The file name carries the score, as rcssserver names it.
+  EXPECT_EQ(std::filesystem::path(run.rcg_path).filename().string(),
+            "Alpha_" + std::to_string(final_score.left_score) + "-vs-Beta_" + std::to_string(final_score.right_score) +
+                ".rcg");
+  // The ball was played: the forward's kicks moved it.
+  bool ball_moved = false;
+  for (const ShowFrame& f : log->shows) ball_moved = ball_moved || f.bx != 0.0 || f.by != 0.0;
+  EXPECT_TRUE(ball_moved);
+}
+
+TEST_F(GameTest, SameSeedAndSameClientsGiveTheSameGameLog) {
+  const GameRun a = playGame(root_ / "a", 5);
+  const GameRun b = playGame(root_ / "b", 5);
+  const auto la = linesWithoutMessages(a.rcg_path), lb = linesWithoutMessages(b.rcg_path);
+  ASSERT_GT(la.size(), 200u);
+  ASSERT_EQ(la.size(), lb.size());
+  for (std::size_t i = 0; i < la.size(); ++i) ASSERT_EQ(la[i], lb[i]) << "line " << i + 1;
+  const GameRun c = playGame(root_ / "c", 6);
+  EXPECT_NE(linesWithoutMessages(c.rcg_path), la) << "a different seed should give a different game";
+}
+
+}  // namespace
+}  // namespace pg::server
