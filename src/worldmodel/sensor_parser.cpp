@@ -89,6 +89,8 @@ SensorMessage SensorParser::parse(std::string_view datagram) {
   if (head == "think") return ThinkMessage{};
   if (head == "init") {
     // A trainer or coach gets (init ok) / (init l ok); a player gets (init SIDE UNUM MODE).
+    if (message.child(1).text() == "ok" || message.child(2).text() == "ok")
+      return ServerReply{ServerReply::Kind::Ok, std::string(datagram)};
     return parseInit(message, false);
   }
   if (head == "reconnect") return parseInit(message, true);

@@ -58,7 +58,9 @@ void WorldModel::updateBallFromSee(const SeenBall& seen, int time) {
     // No motion info (far ball): estimate from two positions, decayed to now.
     const int gap = time - ball_.last_seen_cycle;
     const double travelled = (1.0 - std::pow(sp_.ball_decay, gap)) / (1.0 - sp_.ball_decay);
-    const Vec2 first_vel = (measured - ball_.pos + ball_.vel * travelled) / travelled;
+    // ball_.pos was predicted from the velocity at the last sight, which has decayed since.
+    const Vec2 last_vel = ball_.vel / std::pow(sp_.ball_decay, gap);
+    const Vec2 first_vel = (measured - ball_.pos + last_vel * travelled) / travelled;
     ball_.vel = first_vel * std::pow(sp_.ball_decay, gap);
   }
   ball_.pos = measured;

@@ -38,6 +38,22 @@ TEST(SensorParser, EveryReceivedMessageOfTheV19SessionParses) {
   EXPECT_EQ(kinds[4], 2);    // init replies of the two players
 }
 
+TEST(SensorParser, EveryReceivedMessageOfThePhysicsTraceParses) {
+  // Player, goalie and trainer traffic, with fullstate (read as an unhandled reply, never malformed).
+  SensorParser parser;
+  int received = 0, bodies = 0;
+  for (auto line : test::readLines("physics-noise-off-raw.log")) {
+    if (!line.starts_with("recv")) continue;
+    for (std::size_t at; (at = line.find("\\n")) != std::string::npos;) line.replace(at, 2, "\n");
+    ++received;
+    const SensorMessage m = parser.parse(recvText(line));
+    if (const auto* bad = std::get_if<MalformedMessage>(&m)) ADD_FAILURE() << bad->reason << "\n  in: " << line;
+    bodies += std::holds_alternative<BodySense>(m) ? 1 : 0;
+  }
+  EXPECT_GT(received, 2500);
+  EXPECT_GT(bodies, 500);
+}
+
 TEST(SensorParser, ReadsInitAndParameters) {
   SensorParser parser;
   const auto init = std::get<InitReply>(parser.parse("(init r 7 before_kick_off)"));
