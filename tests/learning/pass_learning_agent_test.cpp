@@ -227,6 +227,46 @@ TEST(PassLearningAgent, GreedyUsesLoadedWeightsAndNeverChangesThem) {
   EXPECT_EQ(loadWeights(weightsPath(options.weights_dir, 8), 8), learned);  // file untouched
 }
 
+// End to end through the agent's interface: our team has kept the ball for 10 cycles when the
+// midfielder decides; a pass to the open teammate (number 10) keeps it 60 cycles more, any other
+// choice loses it after 2; the opponent then keeps it for 10 cycles. The episodes come from the
+// scripted nearest-player observations alone.
+TEST(PassLearningAgent, LearnsToPreferThePassThatKeepsTheBallLonger) {
+  TempDir dir;
+  LearningOptions options = optionsIn(dir, PolicyMode::Learn);
+  options.save_every_episodes = 0;
+  options.episode_log = "none";
+  PassLearningAgent agent(options, 8);
+  std::mt19937_64 rng(12);
+  auto viewAt = [](int cycle) {
+    WorldView v;
+    v.current_cycle = cycle;
+    v.self_unum = 8;
+    v.self_position = {0, 0};
+    v.teammates = {{10, Vec2{25, -15}, cycle}, {7, Vec2{-10, 20}, cycle - 60}};
+    v.opponents = {{std::nullopt, Vec2{-8, 18}, cycle}, {std::nullopt, Vec2{-12, 22}, cycle},
+                   {std::nullopt, Vec2{2, 2}, cycle}, {std::nullopt, Vec2{-3, 1}, cycle}};
+    return v;
+  };
+  auto probabilityOfOpenPass = [&](int cycle) {
+    const WorldView v = viewAt(cycle);
+    return boltzmannProbabilities(actionsOf(v), agent.weights(), agent.temperature())[0];
+  };
+  EXPECT_NEAR(probabilityOfOpenPass(0), 1.0 / 3.0, 1e-12);
+  int c = 1;
+  std::size_t learned = 0;
+  for (int episode = 0; episode < 8000; ++episode) {
+    feed(agent, c, c + 10, NearestToBall::Us);
+    const ActionChoice choice = agent.choosePass(viewAt(c + 10), rng);
+    const int kept = 10 + (choice.receiver_unum == 10 ? 60 : 2);
+    feed(agent, c + 11, c + kept, NearestToBall::Us);
+    if (const auto r = feed(agent, c + kept + 1, c + kept + 10, NearestToBall::Them); r && r->learned) ++learned;
+    c += kept + 11;
+  }
+  EXPECT_EQ(learned, 8000u);
+  EXPECT_GT(probabilityOfOpenPass(c), 0.9);
+}
+
 TEST(PassLearningAgent, AMalformedWeightsFileStopsTheStart) {
   TempDir dir;
   const LearningOptions options = optionsIn(dir, PolicyMode::Learn);
