@@ -35,6 +35,13 @@ LookCommands lookAtBallAndPlay(const WorldModel& wm, const BodyCommand& body_thi
     const Vec2 ball_next = wm.ballPositionIn(1);
     neck_target = (directionOf(ball_next - self_next) - body_next).degrees();
   }
+  const double ball_dist_now = (wm.ball().pos - self.pos).norm();
+  if (wm.ballKickable() && ball_dist_now < sp.visible_distance - 1.0 && wm.ball().vel.norm() < 0.3) {
+    // The ball at our feet is sensed anyway (the close form within visible_distance) and barely moves:
+    // look at the play instead, sweeping 40 degrees either side of the way forward every two cycles.
+    const double sweep = (wm.cycle() / 2) % 2 == 0 ? 40.0 : -40.0;
+    neck_target = (directionOf(Vec2(ServerParam::kPitchLength / 2, 0.0) - self_next) - body_next).degrees() + sweep;
+  }
   if (confidence < 0.5) {
     // Unsure where the ball is: alternate the neck to the two sides to widen the scan.
     neck_target = self.neck.degrees() >= 0.0 ? -sp.maxneckang : sp.maxneckang;
@@ -46,7 +53,7 @@ LookCommands lookAtBallAndPlay(const WorldModel& wm, const BodyCommand& body_thi
   // Narrow vision sees every cycle: good when the ball is close and its direction fits the 60-deg
   // cone; otherwise normal, and wide while searching.
   ViewWidth wanted = ViewWidth::Normal;
-  const double ball_dist = (wm.ball().pos - self.pos).norm();
+  const double ball_dist = ball_dist_now;
   const double ball_off_head =
       std::fabs((directionOf(wm.ball().pos - self_next) - (body_next + AngleDeg(neck_target))).degrees());
   if (confidence < 0.3) wanted = ViewWidth::Wide;

@@ -119,6 +119,7 @@ KickPlan KickPlanner::plan(const KickState& state, const Vec2& wanted, int max_k
       if (!safeIntermediate(s2.ball_rel)) continue;
       const KickStep k3 = bestSingleKick(s2, wanted, type_, sp_);
       consider({*k1, *k2b, k3}, k3.ball_vel_after);
+      if (best.reaches_target) return best;  // the first three-kick solution is good enough
     }
   }
   return best;

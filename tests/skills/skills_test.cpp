@@ -224,6 +224,12 @@ TEST(Skills, LookKeepsTheHeadOnTheBall) {
   Scene close;
   close.ball(3.0, 5.0);
   EXPECT_EQ(lookAtBallAndPlay(close.done(), BodyCommand::none()).change_view, ViewWidth::Narrow);
+  // Ball still at our feet: look at the play ahead (forward +- 40 degrees), not at the ball.
+  Scene feet;
+  feet.ball(0.6, 80.0);
+  const LookCommands ahead = lookAtBallAndPlay(feet.done(), BodyCommand::none());
+  ASSERT_TRUE(ahead.turn_neck.has_value());
+  EXPECT_NEAR(std::fabs(*ahead.turn_neck), 40.0, 1.0);
   // No ball: search by turning, and a wide view.
   Scene lost;
   const WorldModel& lost_wm = lost.done();
