@@ -29,6 +29,9 @@ bool runGnuplot(const std::vector<std::string>& args, const fs::path& output_log
   }
 }
 
+// Five colours that stay apart on white (the default fifth one is a pale yellow).
+constexpr const char* kWeightColours[5] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"};
+
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
 std::string terminalLine(const std::string& terminal) {
@@ -109,8 +112,8 @@ FigureResult drawLearningFigures(const fs::path& episode_dir, const fs::path& fi
   fig3_script << terminalLine(terminal) << "set output " << quoted(fig3) << "\nset title 'Fig. 3: weights of MF\\_"
               << fig3_unum << "'\nset xlabel 'episodes'\nset ylabel 'weight'\nset key top left\nset grid\nplot ";
   for (int j = 1; j <= 5; ++j)
-    fig3_script << (j > 1 ? ", " : "") << quoted(weights) << " using 1:" << j + 1 << " with lines lw 2 title 'w"
-                << j << "'";
+    fig3_script << (j > 1 ? ", " : "") << quoted(weights) << " using 1:" << j + 1 << " with lines lw 2 lc rgb '"
+                << kWeightColours[j - 1] << "' title 'w" << j << "'";
   fig3_script << "\n";
   writeFileAtomically(figure_dir / "fig3.gp", fig3_script.str());
   if (runGnuplot({(figure_dir / "fig3.gp").string()}, figure_dir / "gnuplot.log"))

@@ -60,9 +60,13 @@ std::string table1Markdown(const std::vector<Table1Row>& rows) {
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const Table1Row& r : rows) {
     const double rate = r.ours.games > 0 ? static_cast<double>(r.ours.wins) / r.ours.games : 0.0;
-    md << "| " << r.n << " | " << r.ours.games << " | " << formatWdl(r.ours) << " | " << formatGoals(r.ours) << " | "
-       << fixed(rate, 2) << " [" << fixed(r.win_rate_interval.low, 2) << ", " << fixed(r.win_rate_interval.high, 2)
-       << "] | " << pValueText(r.p_value) << " | ";
+    md << "| " << r.n << " | " << r.ours.games << " | ";
+    if (r.ours.games == 0)
+      md << "not played | - | - | - | ";
+    else
+      md << formatWdl(r.ours) << " | " << formatGoals(r.ours) << " | " << fixed(rate, 2) << " ["
+         << fixed(r.win_rate_interval.low, 2) << ", " << fixed(r.win_rate_interval.high, 2) << "] | "
+         << pValueText(r.p_value) << " | ";
     if (r.paper) {
       md << r.paper->wins << '-' << r.paper->draws << '-' << r.paper->losses << " | " << r.paper->goals_for << '-'
          << r.paper->goals_against << " | " << paperWinRate(*r.paper) << " |\n";
