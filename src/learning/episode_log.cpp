@@ -1,5 +1,7 @@
 #include "learning/episode_log.h"
 
+#include "learning/number_text.h"
+
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -32,10 +34,9 @@ T number(const std::string& text, const char* column) {
 
 std::string EpisodeLog::formatRow(const EpisodeLogRow& row) {
   std::ostringstream out;
-  out.precision(17);
-  out << row.episode << ',' << row.begin << ',' << row.end << ',' << row.length << ',' << row.reward << ','
-      << row.decisions;
-  for (double w : row.weights) out << ',' << w;
+  out << row.episode << ',' << row.begin << ',' << row.end << ',' << row.length << ',' << shortestText(row.reward)
+      << ',' << row.decisions;
+  for (double w : row.weights) out << ',' << shortestText(w);
   return out.str();
 }
 

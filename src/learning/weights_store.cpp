@@ -1,5 +1,7 @@
 #include "learning/weights_store.h"
 
+#include "learning/number_text.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -63,13 +65,12 @@ std::filesystem::path weightsPath(const std::filesystem::path& dir, int unum) {
 
 std::string formatWeights(const WeightsRecord& record) {
   std::ostringstream out;
-  out.precision(17);  // round-trips every double exactly
   out << "passgrad-weights " << kWeightsFileVersion << "\n";
   out << "# pass-selection weights w1..w5 of one midfielder (U1 pass course, U2 nearest opponent,\n"
          "# U3 crowding, U4 attack, U5 certainty); see shared/spec/method.md\n";
   out << "unum " << record.unum << "\n";
   out << "weights";
-  for (double w : record.weights) out << ' ' << w;
+  for (double w : record.weights) out << ' ' << shortestText(w);
   out << "\n";
   out << "games_learned " << record.games_learned << "\n";
   out << "episodes_learned " << record.episodes_learned << "\n";
