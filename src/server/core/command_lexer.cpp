@@ -1,6 +1,7 @@
 #include "server/core/command_lexer.h"
 
 #include <cctype>
+#include <cmath>
 #include <charconv>
 #include <cstdlib>
 #include <string>
@@ -118,6 +119,9 @@ Token CommandLexer::lexNumberOrIdentifier() {
       t.real = static_cast<double>(t.integer);
     }
     pos_ += num_len;
+    // Deviation from the real server: a number that overflows to infinity (`1e999`) is refused
+    // instead of poisoning positions with inf/NaN.
+    if (!std::isfinite(t.real)) t.kind = TokenKind::Error;
     return t;
   }
   if (ident_len > 0) {

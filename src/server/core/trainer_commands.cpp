@@ -95,7 +95,9 @@ TrainerResult Simulation::executeTrainerCommand(std::string_view datagram) {
     double v[5] = {0, 0, 0, 0, 0};
     int n = 0;
     while (n < 5 && c.number(v[n])) ++n;
-    if (n < 2 || std::isnan(v[0]) || std::isnan(v[1])) return reply("(error illegal_object_form)"), r;
+    bool finite = true;
+    for (int i = 0; i < n; ++i) finite = finite && std::isfinite(v[i]);
+    if (n < 2 || !finite) return reply("(error illegal_object_form)"), r;
     if (object == "ball") {
       clearBallCatcher();
       if (n == 2 || n == 3) state_.ball = BallState{Vec2(v[0], v[1]), Vec2(0, 0), Vec2(0, 0)};

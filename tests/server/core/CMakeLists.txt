@@ -11,4 +11,5 @@ passgrad_add_test(server_core_tests
     referee_sequence_test.cpp
     determinism_test.cpp
     robustness_test.cpp
+    trainer_commands_test.cpp
   LIBS server_core)
