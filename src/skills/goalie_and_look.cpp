@@ -43,8 +43,11 @@ LookCommands lookAtBallAndPlay(const WorldModel& wm, const BodyCommand& body_thi
     neck_target = (directionOf(Vec2(ServerParam::kPitchLength / 2, 0.0) - self_next) - body_next).degrees() + sweep;
   }
   if (confidence < 0.5) {
-    // Unsure where the ball is: alternate the neck to the two sides to widen the scan.
-    neck_target = self.neck.degrees() >= 0.0 ? -sp.maxneckang : sp.maxneckang;
+    // Unsure where the ball is: scan left, centre, right, holding each for one see period (1, 2 or 3
+    // cycles for narrow, normal, wide), so that the three views together cover about 3x the cone.
+    const int period = self.view_width == ViewWidth::Narrow ? 1 : (self.view_width == ViewWidth::Normal ? 2 : 3);
+    const int phase = ((wm.time().cycle + wm.time().stoppage) / period) % 3;
+    neck_target = (phase - 1) * std::min(sp.maxneckang, viewAngleDeg(self.view_width) * 0.5);
   }
   neck_target = std::clamp(neck_target, sp.minneckang, sp.maxneckang);
   const double moment = neck_target - self.neck.degrees();

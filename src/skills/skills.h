@@ -33,6 +33,7 @@ BodyCommand moveBeforeKickOff(const Vec2& position);
 // Run to the earliest reachable point of the ball's path (kick range counts as reached).
 BodyCommand intercept(const WorldModel& wm, const StaminaBudget& budget = {});
 // First kick of a plan that sends the ball towards `target` with speed `speed` (clamped to ball_speed_max).
+// At our own set play (kick-off, free kick ...) it plans a single kick: a second touch would be a fault.
 BodyCommand kickTo(const WorldModel& wm, const Vec2& target, double speed, int max_kicks = 3);
 // Ball first speed for a pass over `distance` that arrives with at most `arrival_speed`.
 double passSpeed(double distance, const ServerParam& sp, double arrival_speed = 1.0);

@@ -41,12 +41,12 @@ void WorldModel::apply(const SensorMessage& message) {
 void WorldModel::applyInit(const InitReply& init) {
   self_.side = init.side;
   if (!init.reconnect) self_.unum = init.unum;
-  play_mode_ = init.play_mode;
   // The server's starting spot, (-3 unum, -37) for the left team and the mirror for the right, is the
   // same in our own frame; the first see replaces it.
   self_.pos = Vec2(-3.0 * self_.unum, init.side == Side::Left ? -37.0 : 37.0);
   self_.vel = Vec2::Zero();
   self_.pos_error = 5.0;
+  setPlayMode(init.play_mode);
 }
 
 void WorldModel::applyServerParam(const ServerParam& sp) {
@@ -104,7 +104,19 @@ void WorldModel::applyReferee(const RefereeEvent& event) {
   if (event.goal_side) {
     (*event.goal_side == self_.side ? our_score_ : their_score_) = event.goal_count;
   }
-  if (event.play_mode) play_mode_ = *event.play_mode;
+  if (event.play_mode) setPlayMode(*event.play_mode);
+}
+
+void WorldModel::setPlayMode(PlayMode mode) {
+  play_mode_ = mode;
+  // The referee puts the ball on the centre spot for every kick-off: known without seeing it.
+  if (mode == PlayMode::BeforeKickOff || mode == PlayMode::KickOffLeft || mode == PlayMode::KickOffRight) {
+    ball_.pos = Vec2::Zero();
+    ball_.vel = Vec2::Zero();
+    ball_.rel_pos = ball_.pos - self_.pos;
+    ball_.pos_error = 0.0;
+    ball_.last_seen_cycle = time_.cycle;
+  }
 }
 
 bool WorldModel::canMove() const {

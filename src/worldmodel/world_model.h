@@ -114,6 +114,7 @@ class WorldModel {
   void updateBallFromSee(const SeenBall& seen, int time);
   void updatePlayersFromSee(const VisualObservation& see);
   void applyReferee(const RefereeEvent& event);
+  void setPlayMode(PlayMode mode);
   bool objectsMove() const;  // whether the server moves objects in the current mode
   InterceptInput interceptInputFor(const Player& p) const;
 

@@ -2,6 +2,7 @@
 // and forget what should have been seen but was not.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "worldmodel/localisation.h"
 #include "worldmodel/world_model.h"
@@ -45,28 +46,50 @@ void WorldModel::localise(const VisualObservation& see) {
   self_.pose_seen_cycle = see.time;
 }
 
+// The ball's distance is rounded in log space with step 0.1 (about +-5 % of the distance), so one see
+// can be 0.4 m off at 9 m, and for a resting ball the same error repeats. When the new sight agrees with
+// the prediction from the last one, the two are blended by their variances (a scalar Kalman step, per
+// axis alike); a sight that disagrees (someone kicked the ball) replaces the estimate.
 void WorldModel::updateBallFromSee(const SeenBall& seen, int time) {
   if (seen.dist < 0.0) return;
   const AngleDeg head = self_.head();
   const Vec2 rel = polar(seen.dist, head + AngleDeg(seen.dir));
   const Vec2 measured = self_.pos + rel;
+  const double measure_sigma = 0.03 * seen.dist + 0.03;
+  const bool recent = ball_.everSeen() && step_ - ball_.last_seen_step <= 3 && ball_.last_seen_step >= 0;
+
+  std::optional<Vec2> seen_vel;
   if (seen.dist_chg && seen.dir_chg) {
-    ball_.vel = seenToVelocity(self_.vel, head, seen.dist, seen.dir, *seen.dist_chg, *seen.dir_chg);
-    ball_.vel_seen_cycle = time;
-  } else if (ball_.everSeen() && time - ball_.last_seen_cycle >= 1 && time - ball_.last_seen_cycle <= 3 &&
-             time - ball_.vel_seen_cycle > 3) {
+    seen_vel = seenToVelocity(self_.vel, head, seen.dist, seen.dir, *seen.dist_chg, *seen.dir_chg);
+  } else if (recent && time - ball_.vel_seen_cycle > 3 && step_ > ball_.last_seen_step) {
     // No motion info (far ball): estimate from two positions, decayed to now.
-    const int gap = time - ball_.last_seen_cycle;
+    const int gap = static_cast<int>(step_ - ball_.last_seen_step);
     const double travelled = (1.0 - std::pow(sp_.ball_decay, gap)) / (1.0 - sp_.ball_decay);
     // ball_.pos was predicted from the velocity at the last sight, which has decayed since.
     const Vec2 last_vel = ball_.vel / std::pow(sp_.ball_decay, gap);
     const Vec2 first_vel = (measured - ball_.pos + last_vel * travelled) / travelled;
     ball_.vel = first_vel * std::pow(sp_.ball_decay, gap);
   }
-  ball_.pos = measured;
-  ball_.rel_pos = rel;
+
+  const double predicted_sigma = ball_.pos_error;
+  const double innovation = (measured - ball_.pos).norm();
+  const double gate = 3.0 * std::hypot(predicted_sigma, measure_sigma) + 0.2;
+  // DISTCHG is rounded to 2 % of the distance per cycle: a velocity change beyond that means a kick.
+  const bool velocity_agrees = !seen_vel || (*seen_vel - ball_.vel).norm() < 0.03 * seen.dist + 0.1;
+  if (recent && innovation < gate && velocity_agrees) {
+    const double gain = predicted_sigma * predicted_sigma /
+                        (predicted_sigma * predicted_sigma + measure_sigma * measure_sigma);
+    ball_.pos += gain * (measured - ball_.pos);
+    ball_.pos_error = std::sqrt(1.0 - gain) * predicted_sigma;
+    if (seen_vel) ball_.vel = 0.5 * (ball_.vel + *seen_vel);
+  } else {
+    ball_.pos = measured;
+    ball_.pos_error = measure_sigma + self_.pos_error;
+    if (seen_vel) ball_.vel = *seen_vel;
+  }
+  if (seen_vel) ball_.vel_seen_cycle = time;
+  ball_.rel_pos = ball_.pos - self_.pos;
   ball_.seen_dist = seen.dist;
-  ball_.pos_error = 0.05 * seen.dist + self_.pos_error;
   ball_.last_seen_cycle = time;
   ball_.last_seen_step = step_;
   if (!objectsMove()) ball_.vel = Vec2::Zero();

@@ -288,3 +288,35 @@ TEST(WorldModel, BallRaceAndConfidence) {
 
 }  // namespace
 }  // namespace pg
+
+namespace pg {
+namespace {
+
+// Two consecutive sights of a resting ball are blended; a sight far from the prediction replaces it.
+TEST(WorldModel, BallFilterBlendsConsistentSightsAndResetsOnKicks) {
+  WorldModel wm("Alpha");
+  wm.applyInit({false, Side::Left, 1, PlayMode::PlayOn});
+  VisualObservation see;
+  see.landmarks.push_back({0, 10.0, 0.0, 0.0, 0.0});
+  see.lines.push_back({1, 62.5, 90.0});
+  BodySense b;
+  const auto sight = [&](int t, double dist) {
+    b.time = t;
+    wm.applyBodySense(b);
+    see.time = t;
+    see.ball = SeenBall{dist, 0.0, 0.0, 0.0, false};
+    wm.applySee(see);
+  };
+  sight(1, 10.0);
+  EXPECT_NEAR(wm.ball().pos.x(), 0.0, 1e-9);
+  sight(2, 10.4);  // within the quantisation error at 10 m
+  EXPECT_GT(wm.ball().pos.x(), 0.0);
+  EXPECT_LT(wm.ball().pos.x(), 0.4);
+  const double after_two = wm.ball().pos_error;
+  EXPECT_LT(after_two, 0.03 * 10.4 + 0.03);
+  sight(3, 20.0);  // 10 m away from the prediction: someone kicked it
+  EXPECT_NEAR(wm.ball().pos.x(), 10.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace pg
