@@ -11,5 +11,6 @@ passgrad_add_test(server_core_tests
     referee_sequence_test.cpp
     determinism_test.cpp
     robustness_test.cpp
+    session_replay_test.cpp
     trainer_commands_test.cpp
   LIBS server_core)
