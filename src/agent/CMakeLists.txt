@@ -8,6 +8,7 @@ add_library(agent_core
   debug_log.cpp
   decision.cpp
   intent.cpp
+  kick_commitment.cpp
   pass_selector.cpp
   player_options.cpp
   set_play.cpp

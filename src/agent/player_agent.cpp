@@ -27,6 +27,7 @@ std::string describe(const Intent& intent, const CommandSet& commands) {
 PlayerAgent::PlayerAgent(PlayerOptions options, FormationSet formations, std::uint64_t seed)
     : options_(std::move(options)),
       formations_(std::move(formations)),
+      seed_(seed),
       rng_(seed),
       connection_(options_.host, options_.port),
       wm_(options_.team),
@@ -90,6 +91,8 @@ bool PlayerAgent::connect() {
 }
 
 void PlayerAgent::setUpAfterInit() {
+  // A team started with one --seed still gets a different random stream per player.
+  rng_.seed(seed_ + 7919u * static_cast<std::uint64_t>(wm_.unum()));
   log_.open(options_.team, wm_.unum());
   log(LogLevel::Info, "connected as " + std::string(1, sideChar(wm_.side())) + " " + std::to_string(wm_.unum()) +
                           " (server port " + std::to_string(connection_.peerPort()) + ")");
@@ -190,7 +193,9 @@ void PlayerAgent::act(bool with_done) {
   if (learner_) observePossession(s);
   DecisionContext context{formations_, *passes_, rng_, {}};
   context.settings.set_play_urgency_cycles = options_.set_play_urgency_cycles;
-  const Intent intent = decide(s, context);
+  const auto carried = kick_commitment_.carriedOver(timing_.cycleIndex(), s.ball_kickable);
+  const Intent intent = carried ? *carried : decide(s, context);
+  kick_commitment_.record(timing_.cycleIndex(), intent);
   const CommandSet commands = commandsFor(intent, wm_, execution_);
   wm_.recordCommand(commands);
   std::string datagram = commands.toWire();

@@ -12,6 +12,7 @@
 #include "agent/action_timing.h"
 #include "agent/debug_log.h"
 #include "agent/decision.h"
+#include "agent/kick_commitment.h"
 #include "agent/pass_selector.h"
 #include "agent/player_options.h"
 #include "agent/server_connection.h"
@@ -48,6 +49,7 @@ class PlayerAgent {
 
   PlayerOptions options_;
   FormationSet formations_;
+  std::uint64_t seed_;
   std::mt19937_64 rng_;
   ServerConnection connection_;
   SensorParser parser_;
@@ -55,6 +57,7 @@ class PlayerAgent {
   ActionTiming timing_;
   DebugLog log_;
   ExecutionSettings execution_;
+  KickCommitment kick_commitment_;
   std::unique_ptr<learning::PassLearningAgent> learner_;  // midfielders only
   std::unique_ptr<PassSelector> passes_;
 

@@ -89,3 +89,43 @@ TEST(ActionTiming, ThinkSwitchesToSynchMode) {
 
 }  // namespace
 }  // namespace pg
+
+#include "agent/kick_commitment.h"
+
+namespace pg {
+namespace {
+
+TEST(KickCommitment, PassIsKeptForConsecutiveKickableCycles) {
+  KickCommitment k;
+  const Intent pass = intent::Pass{9, Vec2(10.0, 3.0)};
+  k.record(10, pass);
+  auto kept = k.carriedOver(11, true);
+  ASSERT_TRUE(kept.has_value());
+  ASSERT_TRUE(std::holds_alternative<intent::Pass>(*kept));
+  EXPECT_EQ(std::get<intent::Pass>(*kept).receiver_unum, 9);
+  k.record(11, *kept);
+  ASSERT_TRUE(k.carriedOver(12, true).has_value());
+  k.record(12, *k.carriedOver(12, true));
+  // Three kicks made: decide afresh.
+  EXPECT_FALSE(k.carriedOver(13, true).has_value());
+}
+
+TEST(KickCommitment, EndsWhenTheBallLeavesOrACycleIsSkipped) {
+  KickCommitment k;
+  k.record(10, intent::Shoot{Vec2(52.5, 6.0)});
+  EXPECT_FALSE(k.carriedOver(11, false).has_value());  // the ball is gone
+  EXPECT_FALSE(k.carriedOver(12, true).has_value());   // not the next cycle
+  EXPECT_TRUE(k.carriedOver(11, true).has_value());
+}
+
+TEST(KickCommitment, DribblesAndMovesAreNotCarriedOver) {
+  KickCommitment k;
+  k.record(10, intent::Dribble{Vec2(52.5, 0.0)});
+  EXPECT_FALSE(k.carriedOver(11, true).has_value());
+  k.record(11, intent::Shoot{Vec2(52.5, 6.0)});
+  k.record(12, intent::GoTo{Vec2(0.0, 0.0), 100.0, 1.0});
+  EXPECT_FALSE(k.carriedOver(13, true).has_value());
+}
+
+}  // namespace
+}  // namespace pg
