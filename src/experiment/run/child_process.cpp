@@ -149,4 +149,18 @@ void ChildProcess::stop(std::chrono::milliseconds grace) {
   }
 }
 
+void stopAll(std::vector<ChildProcess>& children, std::chrono::milliseconds grace) {
+  for (auto& child : children)
+    if (child.running()) child.signalGroup(SIGTERM);
+  const auto deadline = std::chrono::steady_clock::now() + grace;
+  const auto anyRunning = [&children] {
+    bool any = false;
+    for (auto& child : children) any = child.running() || any;
+    return any;
+  };
+  while (anyRunning() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (auto& child : children) child.stop(std::chrono::milliseconds(0));
+}
+
 }  // namespace pg::experiment

@@ -44,4 +44,7 @@ class ChildProcess {
   std::optional<int> exit_code_;
 };
 
+// Stops many children at once: SIGTERM to every group, one shared grace period, then SIGKILL.
+void stopAll(std::vector<ChildProcess>& children, std::chrono::milliseconds grace);
+
 }  // namespace pg::experiment

@@ -61,7 +61,7 @@ class Game {
   }
 
   ~Game() {
-    for (auto& p : players_) p.stop(milliseconds(300));
+    stopAll(players_, milliseconds(1000));
     if (server_) server_->stop(milliseconds(1000));
   }
 
@@ -133,10 +133,8 @@ class Game {
       std::this_thread::sleep_for(kPollInterval);
     }
     int killed = 0;
-    for (auto& p : players_) {
-      if (p.running()) ++killed;
-      p.stop();
-    }
+    for (auto& p : players_) killed += p.running() ? 1 : 0;
+    stopAll(players_, milliseconds(2000));
     return killed;
   }
 
