@@ -9,6 +9,7 @@ add_library(worldmodel
   world_model.cpp
   world_update.cpp
   world_see.cpp
+  player_tracking.cpp
 )
 target_include_directories(worldmodel PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(worldmodel PUBLIC common PRIVATE passgrad_warnings)
