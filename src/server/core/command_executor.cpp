@@ -369,6 +369,7 @@ namespace pg::server {
 CommandResult Simulation::executePlayerCommands(PlayerId id, std::string_view datagram) {
   CommandResult result;
   if (!state_.player(id).enabled) return result;
+  freshenFlags();
   CommandExecutor executor(*this, id, result);
   const bool ok = parsePlayerCommands(datagram, [&](const PlayerCommand& c) {
     // After a bye the rest of the datagram has no effect.

@@ -117,6 +117,7 @@ class Simulation {
   void stepPlayers();   // leg effects, command-flag reset, arm age (4.1 step 1)
   void moveObjects();   // _inc of every enabled object, collisions, held ball
   void updatePlayerCapacities();
+  void freshenFlags();  // starts a new cycle's flags once the previous cycle's were read
 
   ServerParam sp_;
   PlayerParam pp_;
@@ -131,6 +132,7 @@ class Simulation {
   int last_playon_start_ = 0;
   bool trainer_ear_ = false;
   bool trainer_eye_ = false;
+  bool flags_stale_ = false;
 };
 
 }  // namespace pg::server

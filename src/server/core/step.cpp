@@ -160,7 +160,23 @@ void Simulation::updatePlayerCapacities() {
   }
 }
 
+void Simulation::freshenFlags() {
+  if (!flags_stale_) return;
+  flags_stale_ = false;
+  for (PlayerState& p : state_.players) {
+    CycleFlags fresh;
+    // Like the real server's state mask: a running tackle or foul freeze stays visible.
+    if (p.tackle_cycles > 0) {
+      fresh.tackle = p.flags.tackle;
+      fresh.tackle_fault = p.flags.tackle_fault;
+    }
+    fresh.foul_charged = p.foul_charged_cycles > 0 && p.flags.foul_charged;
+    p.flags = fresh;
+  }
+}
+
 void Simulation::step() {
+  freshenFlags();
   stepPlayers();
   GameState& g = state_.game;
   const PlayMode pm = g.play_mode;
@@ -195,10 +211,8 @@ void Simulation::step() {
     ++g.stoppage;
   }
   updatePlayerCapacities();
-  for (PlayerState& p : state_.players) {
-    p.shown_flags = p.flags;
-    p.flags = CycleFlags{};
-  }
+  for (PlayerState& p : state_.players) p.shown_flags = p.flags;
+  flags_stale_ = true;  // cleared by the next command or step, so sensors and logs can read them now
 }
 
 }  // namespace pg::server

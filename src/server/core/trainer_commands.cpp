@@ -68,6 +68,7 @@ std::string fmt(double v) {
 
 TrainerResult Simulation::executeTrainerCommand(std::string_view datagram) {
   TrainerResult r;
+  freshenFlags();
   auto reply = [&](std::string text) { r.replies.push_back(std::move(text)); };
   Cursor c(datagram);
   if (!c.literal('(')) {

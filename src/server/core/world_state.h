@@ -126,8 +126,9 @@ struct PlayerState {
   Card card = Card::None;
   int catch_ban = 0;           // cycles until the next catch is allowed
   int goalie_moves = 0;        // moves made while holding the ball in the current free kick
-  // `flags` collects what happens during the current cycle (commands, then the step); at the end of
-  // step() it is copied to `shown_flags` (what the game log / monitor of that cycle shows) and reset.
+  // `flags` collects what happens during a cycle (commands, then the step). Right after step() it
+  // describes the cycle that just ended (read it for sense_body collisions and the game-log state);
+  // the next command or step starts it afresh. `shown_flags` is a copy taken at the end of step().
   CycleFlags flags;
   CycleFlags shown_flags;
   CommandSlots slots;

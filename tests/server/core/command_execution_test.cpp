@@ -267,3 +267,24 @@ TEST(Catch, FaultsForFieldPlayersBanAndOutsideTheArea) {
 
 }  // namespace
 }  // namespace pg::server::test
+
+namespace pg::server::test {
+namespace {
+
+TEST(CycleFlags, VisibleRightAfterTheStepAndFreshForTheNextCycle) {
+  auto sim = makeTrainerGame();
+  sim->mutableState().player(kP1).pos = Vec2(0, 0);
+  sim->mutableState().ball.pos = Vec2(0.3, 0);  // overlapping: a collision at the next step
+  sim->executePlayerCommands(kP1, "(kick 10 0)");
+  sim->step();
+  EXPECT_TRUE(sim->state().player(kP1).flags.ball_collision);
+  EXPECT_TRUE(sim->state().player(kP1).flags.kick);
+  EXPECT_TRUE(sim->state().player(kP1).shown_flags.kick);
+  sim->mutableState().ball.pos = Vec2(10, 0);
+  sim->executePlayerCommands(kP1, "(turn 10)");
+  EXPECT_FALSE(sim->state().player(kP1).flags.ball_collision);
+  EXPECT_FALSE(sim->state().player(kP1).flags.kick);
+}
+
+}  // namespace
+}  // namespace pg::server::test
