@@ -274,8 +274,8 @@ namespace {
 TEST(CycleFlags, VisibleRightAfterTheStepAndFreshForTheNextCycle) {
   auto sim = makeTrainerGame();
   sim->mutableState().player(kP1).pos = Vec2(0, 0);
-  sim->mutableState().ball.pos = Vec2(0.3, 0);  // overlapping: a collision at the next step
-  sim->executePlayerCommands(kP1, "(kick 10 0)");
+  sim->mutableState().ball.pos = Vec2(0.3, 0);
+  sim->executePlayerCommands(kP1, "(kick 10 180)");  // pulled onto the player: a collision in the step
   sim->step();
   EXPECT_TRUE(sim->state().player(kP1).flags.ball_collision);
   EXPECT_TRUE(sim->state().player(kP1).flags.kick);
