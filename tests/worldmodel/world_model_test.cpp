@@ -320,3 +320,51 @@ TEST(WorldModel, BallFilterBlendsConsistentSightsAndResetsOnKicks) {
 
 }  // namespace
 }  // namespace pg
+
+namespace pg {
+namespace {
+
+// A team-less close sighting (P) behind us must not pull a numbered opponent seen 10 m away onto itself.
+TEST(WorldModel, CloseAnonymousSightingDoesNotStealANumberedTrack) {
+  WorldModel wm("Alpha");
+  wm.applyInit({false, Side::Left, 1, PlayMode::PlayOn});
+  VisualObservation see;
+  see.landmarks.push_back({0, 10.0, 0.0, 0.0, 0.0});
+  see.lines.push_back({1, 62.5, 90.0});
+  BodySense b;
+  SeenPlayer opp;
+  opp.team = "Beta";
+  opp.unum = 3;
+  opp.dist = 4.0;
+  opp.dir = 0.0;
+  b.time = 1;
+  wm.applyBodySense(b);
+  see.time = 1;
+  see.players = {opp};
+  wm.applySee(see);
+  SeenPlayer close;
+  close.close_form = true;
+  close.dist = 1.0;
+  close.dir = 180.0;
+  // Three cycles without a see: the opponent could have moved ~3 m, but a team-less sighting 5 m away
+  // is still not taken for it.
+  for (int t = 2; t <= 4; ++t) {
+    b.time = t;
+    wm.applyBodySense(b);
+  }
+  b.time = 5;
+  wm.applyBodySense(b);
+  see.time = 5;
+  see.players = {close};
+  wm.applySee(see);
+  const Player* three = wm.opponent(3);
+  ASSERT_NE(three, nullptr);
+  EXPECT_NEAR(three->pos.x(), -6.0, 1e-6);
+  ASSERT_EQ(wm.players().size(), 2u);
+  const Player& other = wm.players()[1];
+  EXPECT_EQ(other.team, TeamRelation::Unknown);
+  EXPECT_NEAR(other.pos.x(), -11.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace pg
