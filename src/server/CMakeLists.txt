@@ -22,7 +22,7 @@ add_library(server_log
 )
 target_link_libraries(server_log PUBLIC server_sensors common PRIVATE passgrad_warnings)
 
-add_library(server_net net/udp_socket.cpp net/udp_client.cpp net/scripted_players.cpp)
+add_library(server_net net/udp_socket.cpp net/datagram_poller.cpp net/udp_client.cpp net/scripted_players.cpp)
 target_link_libraries(server_net PUBLIC Boost::boost Threads::Threads common PRIVATE passgrad_warnings)
 target_compile_definitions(server_net PUBLIC BOOST_ASIO_NO_DEPRECATED)
 # asio's inlined scheduler code trips -Wnull-dereference at -O2 (a known false positive).

@@ -1,6 +1,5 @@
 #include "server/app/server_app.h"
 
-#include <boost/asio/post.hpp>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -45,9 +44,9 @@ std::optional<std::string> ServerApp::start() {
   player_port_ = init_socket_->localPort();
   trainer_port_ = trainer_socket_->localPort();
   olcoach_port_ = olcoach_socket_->localPort();
-  init_socket_->startReceiving([this](const UdpEndpoint& from, std::string_view b) { onInitPort(from, b); });
-  trainer_socket_->startReceiving([this](const UdpEndpoint& from, std::string_view b) { onTrainerPort(from, b); });
-  olcoach_socket_->startReceiving([this](const UdpEndpoint& from, std::string_view b) { onOnlineCoachPort(from, b); });
+  poller_.add(init_socket_, [this](const UdpEndpoint& from, std::string_view b) { onInitPort(from, b); });
+  poller_.add(trainer_socket_, [this](const UdpEndpoint& from, std::string_view b) { onTrainerPort(from, b); });
+  poller_.add(olcoach_socket_, [this](const UdpEndpoint& from, std::string_view b) { onOnlineCoachPort(from, b); });
   if (sp.game_logging) {
     rcg_ = std::make_unique<RcgWriter>(sim_.serverParam(), start_time_);
     if (auto e = rcg_->open(sim_.playerParam(), sim_.playerTypes())) return e;
@@ -76,23 +75,47 @@ int ServerApp::run() {
 
 void ServerApp::requestStop() {
   stop_requested_ = true;
-  boost::asio::post(io_, [] {});  // wakes a blocked poll
+  poller_.wake();
 }
 
 // ---------------------------------------------------------------- cycle phases
 
+namespace {
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+}  // namespace
+
 void ServerApp::poll(Clock::time_point deadline, bool stop_when_all_done) {
+  const auto begin = Clock::now();
+  struct Account {
+    double& total;
+    Clock::time_point from;
+    ~Account() { total += secondsSince(from); }
+  } account{profile_.wait_s, begin};
+  const auto pollSignals = [this] {
+    io_.poll();  // delivers signals (signal_set)
+    if (io_.stopped()) io_.restart();
+  };
+  pollSignals();
   while (!finished_) {
     if (stop_requested_) {
       finished_ = true;
       return;
     }
     if (stop_when_all_done && allDone()) return;
-    if (io_.run_one_until(deadline) == 0) {
-      if (io_.stopped()) io_.restart();
-      return;
-    }
+    if (Clock::now() >= deadline) return;
+    // Spinning before sleeping was measured to cost more CPU than it saves wake-ups (2 cores).
+    if (poller_.waitAndDispatch(deadline, std::chrono::milliseconds(50)) == 0) pollSignals();
+    flushAll();
   }
+}
+
+void ServerApp::flushAll() {
+  init_socket_->flush();
+  trainer_socket_->flush();
+  olcoach_socket_->flush();
+  for (auto& c : clients_)
+    if (c) c->socket->flush();
+  if (trainer_) trainer_->socket->flush();
 }
 
 void ServerApp::beginThink() {
@@ -102,13 +125,14 @@ void ServerApp::beginThink() {
     const PlayerState& p = sim_.state().players[i];
     c->done = false;
     c->waited = p.enabled && p.connected;
-    if (c->waited) c->socket->send("(think)", c->peer);
+    if (c->waited) c->socket->queue("(think)", c->peer);
   }
   if (trainer_) {
     trainer_->done = false;
     trainer_->waited = trainer_->eye;
-    if (trainer_->waited) trainer_->socket->send("(think)", trainer_->peer);
+    if (trainer_->waited) trainer_->socket->queue("(think)", trainer_->peer);
   }
+  flushAll();  // one sendmmsg per client: sense_body, hear, see and think of the cycle
 }
 
 bool ServerApp::allDone() const {
@@ -140,10 +164,13 @@ void ServerApp::step() {
     finished_ = true;
     return;
   }
+  auto t0 = Clock::now();
   if (sim_.serverParam().synch_mode) {
     if (allDone()) consecutive_missed_ = 0;
     executePending();
   }
+  profile_.execute_s += secondsSince(t0);
+  t0 = Clock::now();
   sim_.step();
   if (rcg_) rcg_->recordStep(sim_.state());
   const GameState& g = sim_.state().game;
@@ -153,7 +180,12 @@ void ServerApp::step() {
     case AutoMode::Action::None: break;
   }
   flushEvents();
+  profile_.step_s += secondsSince(t0);
+  t0 = Clock::now();
   sendSensors();
+  if (!sim_.serverParam().synch_mode) flushAll();  // synch mode: beginThink() adds (think) and flushes
+  profile_.sensors_s += secondsSince(t0);
+  ++profile_.cycles;
 }
 
 void ServerApp::sendSensors() {
@@ -165,11 +197,11 @@ void ServerApp::sendSensors() {
     if (!c || !p.enabled || !p.connected) continue;
     buffer_.clear();
     buildSenseBody(world, sp, p.id, buffer_);
-    c->socket->send(buffer_.view(), c->peer);
+    c->socket->queue(buffer_.view(), c->peer);
     if (p.id.side == Side::Left ? sp.fullstate_l : sp.fullstate_r) {
       buffer_.clear();
       buildFullstate(world, sp, p.id, buffer_);
-      c->socket->send(buffer_.view(), c->peer);
+      c->socket->queue(buffer_.view(), c->peer);
     }
   }
   aural_.deliver(world, sensor_rng_, [this](PlayerId id, std::string_view text) { sendToPlayer(id.index(), text); });
@@ -181,12 +213,12 @@ void ServerApp::sendSensors() {
     c->see_count = 0;
     buffer_.clear();
     visual_.build(world, p.id, sensor_rng_, buffer_);
-    c->socket->send(buffer_.view(), c->peer);
+    c->socket->queue(buffer_.view(), c->peer);
   }
   if (trainer_ && trainer_->eye) {
     buffer_.clear();
     buildSeeGlobal(world, sp, buffer_);
-    trainer_->socket->send(buffer_.view(), trainer_->peer);
+    trainer_->socket->queue(buffer_.view(), trainer_->peer);
   }
 }
 
@@ -198,8 +230,8 @@ void ServerApp::flushEvents() {
     buffer_.clear();
     buildRefereeHear(k < ev.referee_times.size() ? ev.referee_times[k] : g.time, ev.referee[k], buffer_);
     for (std::size_t i = 0; i < clients_.size(); ++i)
-      if (clients_[i] && sim_.state().players[i].enabled) clients_[i]->socket->send(buffer_.view(), clients_[i]->peer);
-    if (trainer_) trainer_->socket->send(buffer_.view(), trainer_->peer);
+      if (clients_[i] && sim_.state().players[i].enabled) clients_[i]->socket->queue(buffer_.view(), clients_[i]->peer);
+    if (trainer_) trainer_->socket->queue(buffer_.view(), trainer_->peer);
     if (rcl_) rcl_->referee(g, ev.referee[k]);
   }
   for (const PlayerTypeChange& change : ev.type_changes) {
@@ -209,7 +241,7 @@ void ServerApp::flushEvents() {
       buffer_.put("(change_player_type ").putInt(change.player.unum);
       if (PlayerId::fromIndex(static_cast<int>(i)).side == change.player.side) buffer_.spaceInt(change.type);
       buffer_.put(')');
-      clients_[i]->socket->send(buffer_.view(), clients_[i]->peer);
+      clients_[i]->socket->queue(buffer_.view(), clients_[i]->peer);
     }
     if (rcl_) rcl_->typeChange(g, change.player, change.type);
   }
@@ -218,7 +250,7 @@ void ServerApp::flushEvents() {
 
 void ServerApp::sendToPlayer(int index, std::string_view text) {
   Client* c = clients_[static_cast<std::size_t>(index)].get();
-  if (c) c->socket->send(text, c->peer);
+  if (c) c->socket->queue(text, c->peer);
 }
 
 void ServerApp::finish() {

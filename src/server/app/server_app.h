@@ -20,12 +20,22 @@
 #include "server/core/simulation.h"
 #include "server/log/rcg_writer.h"
 #include "server/log/rcl_writer.h"
+#include "server/net/datagram_poller.h"
 #include "server/net/udp_socket.h"
 #include "server/sensors/aural_sensor.h"
 #include "server/sensors/message_buffer.h"
 #include "server/sensors/visual_sensor.h"
 
 namespace pg::server {
+
+// Where the server's wall time goes (for the benchmark).
+struct ServerProfile {
+  double step_s = 0;     // simulation step + referee/auto mode
+  double sensors_s = 0;  // building and sending sense_body/hear/see
+  double execute_s = 0;  // executing received commands
+  double wait_s = 0;     // think phases: waiting for and receiving datagrams
+  long cycles = 0;
+};
 
 class ServerApp final : public CycleLoop {
  public:
@@ -46,6 +56,7 @@ class ServerApp final : public CycleLoop {
   const Simulation& simulation() const { return sim_; }
   std::string finalGameLog() const { return final_rcg_; }
   std::string finalTextLog() const { return final_rcl_; }
+  const ServerProfile& profile() const { return profile_; }
 
   // CycleLoop
   bool finished() const override { return finished_; }
@@ -87,6 +98,7 @@ class ServerApp final : public CycleLoop {
   void sendSensors();
   void sendToPlayer(int index, std::string_view text);
   void finish();
+  void flushAll();
   std::string playerLabel(PlayerId id) const;
 
   ServerOptions opt_;
@@ -95,6 +107,7 @@ class ServerApp final : public CycleLoop {
   std::uint64_t seed_;
   boost::asio::io_context io_;
   boost::asio::signal_set signals_;
+  DatagramPoller poller_;
   Simulation sim_;
   VisualSensor visual_;
   AuralSensor aural_;
@@ -117,6 +130,7 @@ class ServerApp final : public CycleLoop {
   int consecutive_missed_ = 0;
   std::string final_rcg_, final_rcl_;
   MessageBuffer buffer_;
+  ServerProfile profile_;
 };
 
 }  // namespace pg::server

@@ -57,7 +57,7 @@ void ServerApp::onInitPort(const UdpEndpoint& from, std::string_view bytes) {
   }
   const ConnectResult result = sim_.handleInitDatagram(text);
   if (!result.ok()) {
-    init_socket_->send(result.error, from);
+    init_socket_->queue(result.error, from);
     flushEvents();
     return;
   }
@@ -69,11 +69,11 @@ void ServerApp::onInitPort(const UdpEndpoint& from, std::string_view bytes) {
   if (auto e = client->socket->bind(opt_.host, 0)) {
     err_ << "soccer_server: cannot open a client socket: " << *e << '\n';
     sim_.disconnect(id);
-    init_socket_->send("(error connection_failed)", from);
+    init_socket_->queue("(error connection_failed)", from);
     return;
   }
   client->peer = from;
-  client->socket->startReceiving([this, index](const UdpEndpoint&, std::string_view b) { onPlayerDatagram(index, b); });
+  poller_.add(client->socket, [this, index](const UdpEndpoint&, std::string_view b) { onPlayerDatagram(index, b); });
   clients_[static_cast<std::size_t>(index)] = std::move(client);
   client_of_peer_[from] = index;
   if (rcl_) rcl_->received(sim_.state().game, playerLabel(id), text);
@@ -86,7 +86,7 @@ void ServerApp::sendWelcome(Client& client, PlayerId id, bool reconnect, PlayMod
   buffer_.clear();
   if (reconnect) buffer_.put("(reconnect ").put(sideChar(id.side)).put(' ').put(toString(mode)).put(')');
   else buffer_.put("(init ").put(sideChar(id.side)).spaceInt(id.unum).put(' ').put(toString(mode)).put(')');
-  client.socket->send(buffer_.view(), client.peer);
+  client.socket->queue(buffer_.view(), client.peer);
   sendParameters(client, static_cast<int>(me.version));
   for (const PlayerState& other : sim_.state().players) {
     if (!other.enabled || other.id == id || other.type == 0) continue;
@@ -94,20 +94,21 @@ void ServerApp::sendWelcome(Client& client, PlayerId id, bool reconnect, PlayMod
     buffer_.put("(change_player_type ").putInt(other.id.unum);
     if (other.id.side == id.side) buffer_.spaceInt(other.type);
     buffer_.put(')');
-    client.socket->send(buffer_.view(), client.peer);
+    client.socket->queue(buffer_.view(), client.peer);
   }
-  if (me.version >= 18.0) client.socket->send("(ok synch_see)", client.peer);
+  if (me.version >= 18.0) client.socket->queue("(ok synch_see)", client.peer);
 }
 
 void ServerApp::sendParameters(Client& client, int version) {
-  client.socket->send(serializeServerParam(sim_.serverParam(), version), client.peer);
-  client.socket->send(serializePlayerParam(sim_.playerParam(), version), client.peer);
-  for (const PlayerType& t : sim_.playerTypes()) client.socket->send(serializePlayerType(t, version), client.peer);
+  client.socket->queue(serializeServerParam(sim_.serverParam(), version), client.peer);
+  client.socket->queue(serializePlayerParam(sim_.playerParam(), version), client.peer);
+  for (const PlayerType& t : sim_.playerTypes()) client.socket->queue(serializePlayerType(t, version), client.peer);
 }
 
 void ServerApp::dropClient(int index) {
   auto& slot = clients_[static_cast<std::size_t>(index)];
   if (!slot) return;
+  poller_.remove(slot->socket.get());
   slot->socket->close();
   client_of_peer_.erase(slot->peer);
   slot.reset();
@@ -172,30 +173,30 @@ void ServerApp::onTrainerPort(const UdpEndpoint& from, std::string_view bytes) {
     return;
   }
   if (!startsWith(text, "(init")) {
-    trainer_socket_->send("(error unknown_command)", from);
+    trainer_socket_->queue("(error unknown_command)", from);
     return;
   }
   const ServerParam& sp = sim_.serverParam();
   if (!sp.coach && !sp.coach_w_referee) {
-    trainer_socket_->send("(error connected_offline_coach_without_coach_mode)", from);
+    trainer_socket_->queue("(error connected_offline_coach_without_coach_mode)", from);
     return;
   }
   if (trainer_) {
-    trainer_socket_->send("(error already_have_offline_coach)", from);
+    trainer_socket_->queue("(error already_have_offline_coach)", from);
     return;
   }
   auto t = std::make_unique<Trainer>();
   t->socket = UdpSocket::create(io_);
   if (auto e = t->socket->bind(opt_.host, 0)) {
-    trainer_socket_->send("(error connection_failed)", from);
+    trainer_socket_->queue("(error connection_failed)", from);
     return;
   }
   t->peer = from;
   t->version = initVersion(text, 19.0);
-  t->socket->startReceiving([this](const UdpEndpoint&, std::string_view b) { onTrainerDatagram(b); });
+  poller_.add(t->socket, [this](const UdpEndpoint&, std::string_view b) { onTrainerDatagram(b); });
   trainer_ = std::move(t);
   if (rcl_) rcl_->received(sim_.state().game, "Coach", text);
-  trainer_->socket->send("(init ok)", trainer_->peer);
+  trainer_->socket->queue("(init ok)", trainer_->peer);
   sendParameters(*trainer_, static_cast<int>(trainer_->version));
 }
 
@@ -214,7 +215,7 @@ void ServerApp::executeTrainer(std::string_view bytes) {
   if (text.empty() || !trainer_) return;
   if (rcl_) rcl_->received(sim_.state().game, "Coach", text);
   const TrainerResult r = sim_.executeTrainerCommand(text);
-  for (const std::string& reply : r.replies) trainer_->socket->send(reply, trainer_->peer);
+  for (const std::string& reply : r.replies) trainer_->socket->queue(reply, trainer_->peer);
   if (r.done) trainer_->done = true;
   if (r.eye) trainer_->eye = *r.eye;
   flushEvents();
@@ -222,7 +223,7 @@ void ServerApp::executeTrainer(std::string_view bytes) {
 
 void ServerApp::onOnlineCoachPort(const UdpEndpoint& from, std::string_view bytes) {
   // Online coaches are not supported by this server (spec 11 allows leaving them out).
-  if (!withoutTerminator(bytes).empty()) olcoach_socket_->send("(error unknown_command)", from);
+  if (!withoutTerminator(bytes).empty()) olcoach_socket_->queue("(error unknown_command)", from);
 }
 
 }  // namespace pg::server

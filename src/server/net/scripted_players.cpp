@@ -31,13 +31,16 @@ long ScriptedPlayers::serve(const Script& script, std::chrono::milliseconds idle
   std::vector<pollfd> fds;
   for (const auto& p : players_) fds.push_back({p->client.fd(), POLLIN, 0});
   long answered = 0;
+  std::vector<std::string> inbox;
   while (!(stop && stop())) {
     const int ready = ::poll(fds.data(), fds.size(), static_cast<int>(idle.count()));
     if (ready <= 0) break;
     for (std::size_t i = 0; i < fds.size(); ++i) {
       if (!(fds[i].revents & POLLIN)) continue;
       ScriptedPlayer& p = *players_[i];
-      while (auto m = p.client.receiveNow()) {
+      inbox.clear();
+      p.client.receiveQueued(inbox);
+      for (auto* m = inbox.data(); m != inbox.data() + inbox.size(); ++m) {
         if (m->rfind("(think)", 0) == 0) {
           p.client.send(script ? script(p, p.thinks) + "(done)" : std::string("(done)"));
           ++p.thinks;

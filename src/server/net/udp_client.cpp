@@ -57,4 +57,31 @@ std::optional<std::string> UdpClient::receiveNow() {
   return std::string(buffer_, size);
 }
 
+int UdpClient::receiveQueued(std::vector<std::string>& out) {
+  constexpr int kBatch = 16;
+  static thread_local std::vector<char> storage(kBatch * 9000);
+  mmsghdr msgs[kBatch];
+  iovec iov[kBatch];
+  sockaddr_in from[kBatch];
+  for (int i = 0; i < kBatch; ++i) {
+    iov[i] = {storage.data() + i * 9000, 9000};
+    msgs[i] = mmsghdr{};
+    msgs[i].msg_hdr.msg_iov = &iov[i];
+    msgs[i].msg_hdr.msg_iovlen = 1;
+    msgs[i].msg_hdr.msg_name = &from[i];
+    msgs[i].msg_hdr.msg_namelen = sizeof from[i];
+  }
+  const int n = ::recvmmsg(fd_, msgs, kBatch, MSG_DONTWAIT, nullptr);
+  if (n <= 0) return 0;
+  for (int i = 0; i < n; ++i) {
+    last_source_port_ = ntohs(from[i].sin_port);
+    if (server_port_ == 0) server_port_ = last_source_port_;
+    std::size_t size = msgs[i].msg_len;
+    const char* data = static_cast<const char*>(iov[i].iov_base);
+    while (size > 0 && data[size - 1] == '\0') --size;
+    out.emplace_back(data, size);
+  }
+  return n;
+}
+
 }  // namespace pg::server

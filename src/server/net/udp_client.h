@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace pg::server {
 
@@ -29,6 +30,8 @@ class UdpClient {
   std::optional<std::string> receive(std::chrono::milliseconds timeout);
   // Same without waiting (the socket must be readable, e.g. after poll()).
   std::optional<std::string> receiveNow();
+  // Every datagram already queued (one recvmmsg), appended to `out`; returns how many.
+  int receiveQueued(std::vector<std::string>& out);
   int lastSourcePort() const { return last_source_port_; }
   int serverPort() const { return server_port_; }
   void setServerPort(int port) { server_port_ = port; }

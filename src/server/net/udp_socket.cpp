@@ -2,6 +2,8 @@
 
 #include <boost/asio/buffer.hpp>
 #include <boost/asio/ip/address.hpp>
+#include <sys/socket.h>
+#include <sys/uio.h>
 
 namespace pg::server {
 
@@ -31,32 +33,55 @@ int UdpSocket::localPort() const {
   return ec ? 0 : ep.port();
 }
 
-void UdpSocket::startReceiving(Handler handler) {
-  handler_ = std::move(handler);
-  receiveNext();
-}
-
-void UdpSocket::receiveNext() {
-  if (!socket_.is_open()) return;
-  socket_.async_receive_from(boost::asio::buffer(buffer_.data(), kMaxDatagram), sender_,
-                             [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) {
-                               if (ec == boost::asio::error::operation_aborted || !self->socket_.is_open()) return;
-                               if (!ec && self->handler_) self->handler_(self->sender_, std::string_view(self->buffer_.data(), n));
-                               self->receiveNext();
-                             });
-}
-
 void UdpSocket::send(std::string_view text, const UdpEndpoint& to) {
   if (!socket_.is_open()) return;
+  flush();  // keep the order of queued datagrams
   out_.assign(text);
   out_.push_back('\0');
   boost::system::error_code ec;
   socket_.send_to(boost::asio::buffer(out_), to, 0, ec);
 }
 
+void UdpSocket::queue(std::string_view text, const UdpEndpoint& to) {
+  if (!queued_ends_.empty() && to != queued_to_) flush();
+  queued_to_ = to;
+  queued_.append(text);
+  queued_.push_back('\0');
+  queued_ends_.push_back(queued_.size());
+  if (queued_ends_.size() >= 64) flush();
+}
+
+void UdpSocket::flush() {
+  if (queued_ends_.empty()) return;
+  if (socket_.is_open()) {
+    std::vector<mmsghdr> msgs(queued_ends_.size());
+    std::vector<iovec> iov(queued_ends_.size());
+    std::size_t begin = 0;
+    for (std::size_t i = 0; i < queued_ends_.size(); ++i) {
+      iov[i].iov_base = queued_.data() + begin;
+      iov[i].iov_len = queued_ends_[i] - begin;
+      begin = queued_ends_[i];
+      msgs[i] = mmsghdr{};
+      msgs[i].msg_hdr.msg_iov = &iov[i];
+      msgs[i].msg_hdr.msg_iovlen = 1;
+      msgs[i].msg_hdr.msg_name = queued_to_.data();
+      msgs[i].msg_hdr.msg_namelen = static_cast<socklen_t>(queued_to_.size());
+    }
+    std::size_t sent = 0;
+    while (sent < msgs.size()) {
+      const int n = ::sendmmsg(socket_.native_handle(), msgs.data() + sent, static_cast<unsigned>(msgs.size() - sent), 0);
+      if (n <= 0) break;  // the client is gone or the buffer is full: UDP drops, as the real server would
+      sent += static_cast<std::size_t>(n);
+    }
+  }
+  queued_.clear();
+  queued_ends_.clear();
+}
+
 void UdpSocket::close() {
   boost::system::error_code ec;
-  socket_.close(ec);  // the handler stays: close() may be called from inside it
+  flush();
+  socket_.close(ec);
 }
 
 }  // namespace pg::server

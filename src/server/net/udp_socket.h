@@ -1,7 +1,9 @@
 #pragma once
 // One UDP socket on an asio io_context, as the server uses it: bound to a host and port (0 = a fresh
-// ephemeral port), receiving datagrams asynchronously into a fixed buffer, and sending texts with
-// the terminating NUL byte every rcssserver datagram carries.
+// ephemeral port) and sending texts with the terminating NUL byte every rcssserver datagram carries,
+// either at once or queued and sent together with one sendmmsg() (a client's sense_body, see and
+// think of one cycle). Receiving is done by DatagramPoller.
+#include <vector>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
 #include <array>
@@ -29,22 +31,24 @@ class UdpSocket : public std::enable_shared_from_this<UdpSocket> {
   std::optional<std::string> bind(const std::string& host, int port);
   int localPort() const;
 
-  // Calls `handler` for every datagram until close().
-  void startReceiving(Handler handler);
+  int nativeHandle() { return socket_.native_handle(); }
+
   // Sends text + NUL; errors (client gone) are ignored as UDP has no connection to lose.
   void send(std::string_view text, const UdpEndpoint& to);
+  // Queues text + NUL for `to` (a different destination flushes the queue first).
+  void queue(std::string_view text, const UdpEndpoint& to);
+  void flush();
   void close();
   bool isOpen() const { return socket_.is_open(); }
 
  private:
   explicit UdpSocket(boost::asio::io_context& io) : socket_(io) {}
-  void receiveNext();
 
   boost::asio::ip::udp::socket socket_;
-  Handler handler_;
-  UdpEndpoint sender_;
-  std::array<char, kMaxDatagram + 1> buffer_{};
   std::string out_;
+  std::string queued_;                  // the queued datagrams back to back, each with its NUL
+  std::vector<std::size_t> queued_ends_;
+  UdpEndpoint queued_to_;
 };
 
 }  // namespace pg::server
