@@ -194,5 +194,66 @@ TEST(RefereeSequence, HalfTimeAndTimeUpAtTheSameTimes) {
   EXPECT_EQ(s.said().back().text, "time_over");
 }
 
+// One `cycle N time T pmode PM ball BX BY BVX BVY self X Y BODY ...` line of the fixture.
+struct CycleLine {
+  PlayMode mode = PlayMode::Unknown;
+  int time = 0;
+  Vec2 ball{0, 0}, self{0, 0};
+};
+
+CycleLine cycleLine(int n) {
+  std::ifstream in(dataPath("referee-sequence.log"));
+  std::string line;
+  const std::string prefix = "cycle " + std::to_string(n) + " ";
+  while (std::getline(in, line)) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    std::istringstream s(line);
+    std::string word, mode;
+    CycleLine c;
+    double bvx, bvy;
+    s >> word >> word >> word >> c.time >> word >> mode >> word >> c.ball.x() >> c.ball.y() >> bvx >> bvy >> word >>
+        c.self.x() >> c.self.y();
+    c.mode = parsePlayMode(mode).value_or(PlayMode::Unknown);
+    return c;
+  }
+  return {};
+}
+
+TEST(RefereeSequence, KickOffAfterAGoalPutsTheDefenderWhereTheRealServerDid) {
+  const CycleLine before = cycleLine(707), after = cycleLine(708);
+  ASSERT_EQ(before.mode, PlayMode::GoalLeft);
+  ASSERT_EQ(after.mode, PlayMode::KickOffRight);
+  Scenario s;
+  s.kickFrom(Vec2(-0.6, 0), Vec2(0, 0), "(kick 10 0)");
+  s.step();
+  s.kickFrom(Vec2(45, 0), Vec2(45.5, 0), "(kick 100 0)");
+  s.stepUntil("goal_l_1", 50);
+  for (int i = 0; i < 50; ++i) s.step();
+  ASSERT_EQ(s.sim().state().game.play_mode, PlayMode::GoalLeft);
+  s.alpha().pos = before.self;
+  s.alpha().vel.setZero();
+  s.step();
+  ASSERT_EQ(s.sim().state().game.play_mode, PlayMode::KickOffRight);
+  EXPECT_NEAR(s.alpha().pos.x(), after.self.x(), 1e-3);
+  EXPECT_NEAR(s.alpha().pos.y(), after.self.y(), 1e-3);
+}
+
+TEST(RefereeSequence, HalfTimePutsThePlayerOutOfTheCentreCircleAsTheRealServerDid) {
+  const CycleLine before = cycleLine(1249), after = cycleLine(1250);
+  ASSERT_EQ(after.mode, PlayMode::BeforeKickOff);
+  Scenario s;
+  s.sim().mutableState().game.play_mode = PlayMode::PlayOn;
+  s.sim().mutableState().game.time = before.time;
+  s.sim().mutableState().ball = BallState{before.ball, Vec2(0, 0), Vec2(0, 0)};
+  s.alpha().pos = before.self;
+  s.alpha().vel.setZero();
+  s.step();
+  EXPECT_EQ(s.sim().state().game.play_mode, PlayMode::BeforeKickOff);
+  EXPECT_EQ(s.sim().state().game.time, after.time);
+  EXPECT_EQ(s.sim().state().ball.pos, after.ball);
+  EXPECT_NEAR(s.alpha().pos.x(), after.self.x(), 1e-3);
+  EXPECT_NEAR(s.alpha().pos.y(), after.self.y(), 1e-3);
+}
+
 }  // namespace
 }  // namespace pg::server::test
