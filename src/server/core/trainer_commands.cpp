@@ -173,6 +173,18 @@ TrainerResult Simulation::executeTrainerCommand(std::string_view datagram) {
     changePlayerType({*side, static_cast<int>(unum)}, static_cast<int>(type));
     reply("(ok change_player_type " + team + " " + std::to_string(static_cast<int>(unum)) + " " +
           std::to_string(static_cast<int>(type)) + ")");
+  } else if (com == "say") {
+    // The message runs to the last ')' (quotes kept out), limited to say_coach_msg_size.
+    std::string msg = c.until('\0');
+    const auto close = msg.rfind(')');
+    if (close == std::string::npos) return reply("(error illegal_command_form)"), r;
+    msg = msg.substr(0, close);
+    while (!msg.empty() && isSpace(msg.front())) msg.erase(msg.begin());
+    if (msg.size() >= 2 && msg.front() == '"' && msg.back() == '"') msg = msg.substr(1, msg.size() - 2);
+    if (msg.empty()) return reply("(error illegal_command_form)"), r;
+    if (static_cast<int>(msg.size()) > sp_.say_coach_msg_size) msg.resize(static_cast<std::size_t>(sp_.say_coach_msg_size));
+    events_.trainer_says.push_back(msg);
+    reply("(ok say)");
   } else if (com == "done") {
     r.done = true;
   } else {

@@ -184,7 +184,8 @@ struct SimEvents {
   std::vector<int> referee_times;
   std::vector<SayMessage> says;
   std::vector<PlayerTypeChange> type_changes;
-  bool empty() const { return referee.empty() && says.empty() && type_changes.empty(); }
+  std::vector<std::string> trainer_says;  // trainer `(say MSG)`: `(hear T coach "MSG")` for players in range
+  bool empty() const { return referee.empty() && says.empty() && type_changes.empty() && trainer_says.empty(); }
 };
 
 }  // namespace pg::server

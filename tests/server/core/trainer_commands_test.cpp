@@ -69,5 +69,14 @@ TEST(Trainer, ChangePlayerType) {
   EXPECT_EQ(only(sim->executeTrainerCommand("(change_player_type Alpha 9 2)")), "(warning no_such_player)");
 }
 
+TEST(Trainer, SayIsQueuedForHearDelivery) {
+  auto sim = makeTrainerGame();
+  EXPECT_EQ(only(sim->executeTrainerCommand("(say \"go left\")")), "(ok say)");
+  EXPECT_EQ(only(sim->executeTrainerCommand("(say)")), "(error illegal_command_form)");
+  const SimEvents ev = sim->takeEvents();
+  ASSERT_EQ(ev.trainer_says.size(), 1u);
+  EXPECT_EQ(ev.trainer_says[0], "go left");
+}
+
 }  // namespace
 }  // namespace pg::server::test
