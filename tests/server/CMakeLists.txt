@@ -20,3 +20,9 @@ if(TARGET server_app)
     SOURCES game_test.cpp
     LIBS server_app)
 endif()
+if(TARGET soccer_server)
+  passgrad_add_test(server_cli_test
+    SOURCES cli_test.cpp
+    LIBS server_app)
+  add_dependencies(server_cli_test soccer_server)
+endif()

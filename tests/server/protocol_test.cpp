@@ -2,6 +2,8 @@
 // order and content, error strings, synch-mode think/done, see and sense_body grammar.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <fstream>
 #include <map>
 
@@ -248,6 +250,85 @@ TEST(Protocol, TrainerNeedsCoachModeAndThenGetsParameters) {
   ASSERT_EQ(welcome.size(), 1u + 1 + 1 + 18);
   EXPECT_EQ(welcome[0], "(init ok)");
   EXPECT_NE(t.lastSourcePort(), server.trainerPort());
+}
+
+TEST(Protocol, SayIsHeardNextCycleWithinRangeAndRefereeAtOnce) {
+  TestServer server({"server::synch_mode=true", "server::auto_mode=true", "server::connect_wait=4"});
+  UdpClient a1, a2, b1;
+  for (auto [c, init] : {std::pair{&a1, "(init Alpha (version 19))"}, std::pair{&a2, "(init Alpha (version 19))"},
+                         std::pair{&b1, "(init Beta (version 19))"}}) {
+    c->sendTo(init, server.port());
+    receiveUntil(*c, "(ok synch_see)");
+  }
+  const auto cycle = [&](const std::string& c1, const std::string& c3) {
+    std::array<std::vector<std::string>, 3> got;
+    got[0] = receiveUntil(a1, "(think)");
+    got[1] = receiveUntil(a2, "(think)");
+    got[2] = receiveUntil(b1, "(think)");
+    a1.send(c1 + "(done)");
+    a2.send("(done)");
+    b1.send(c3 + "(done)");
+    return got;
+  };
+  cycle("", "(move -50 30)");  // Beta 1 to global (50, -30): more than 50 m from Alpha's bench
+  cycle("(say \"hello\")", "");
+  const auto heard = cycle("", "");
+  const auto has = [](const std::vector<std::string>& v, const std::string& prefix_and_suffix) {
+    return std::any_of(v.begin(), v.end(), [&](const std::string& m) {
+      return m.rfind("(hear ", 0) == 0 && m.find(prefix_and_suffix) != std::string::npos;
+    });
+  };
+  EXPECT_TRUE(has(heard[0], " self \"hello\")"));
+  EXPECT_TRUE(has(heard[1], " our 1 \"hello\")"));
+  EXPECT_FALSE(has(heard[2], "hello"));
+  // auto mode kicks off after connect_wait steps: every player hears the referee at once.
+  bool kick_off = false;
+  for (int k = 0; k < 6 && !kick_off; ++k) kick_off = has(cycle("", "")[2], " referee kick_off_l)");
+  EXPECT_TRUE(kick_off);
+}
+
+TEST(Protocol, ReconnectTakesOverTheSlotAndByeEndsTheSensors) {
+  TestServer server(kSynch);
+  UdpClient first, second;
+  first.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(first, "(think)");
+  second.sendTo("(reconnect Alpha 1)", server.port());
+  const auto welcome = receiveUntil(second, "(ok synch_see)");
+  ASSERT_EQ(welcome.size(), 22u);
+  EXPECT_EQ(welcome[0], "(reconnect l before_kick_off)");
+  first.send("(done)");  // the old socket is closed: ignored
+  EXPECT_FALSE(receiveUntil(second, "(think)").empty());
+  receiveAll(first, 50ms);
+  second.send("(done)");
+  EXPECT_FALSE(receiveUntil(second, "(think)").empty());
+  EXPECT_TRUE(receiveAll(first, 100ms).empty()) << "the replaced client gets nothing any more";
+  second.send("(bye)");
+  receiveAll(second, 50ms);
+  EXPECT_TRUE(receiveAll(second, 200ms).empty()) << "no sensors after bye";
+}
+
+TEST(Protocol, RealTimeModeStepsEvery100msAndExecutesOnArrival) {
+  TestServer server({});
+  UdpClient c;
+  c.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(c, "(ok synch_see)");
+  c.send("(turn_neck 30)");
+  int bodies = 0;
+  bool thinks = false, turned = false;
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < 550ms) {
+    const auto m = c.receive(100ms);
+    if (!m) continue;
+    if (m->rfind("(sense_body ", 0) == 0) {
+      ++bodies;
+      turned = turned || m->find("(head_angle 30)") != std::string::npos || m->find("(head_angle 29)") != std::string::npos;
+    }
+    thinks = thinks || *m == "(think)";
+  }
+  EXPECT_GE(bodies, 3);
+  EXPECT_LE(bodies, 7);
+  EXPECT_FALSE(thinks);
+  EXPECT_TRUE(turned);
 }
 
 }  // namespace
