@@ -113,8 +113,18 @@ void WorldModel::updatePlayersFromSee(const VisualObservation& see) {
       p.body_seen_cycle = now;
     }
     if (seen.head_dir) p.head = head + AngleDeg(*seen.head_dir);
-    p.pos = s.pos;
-    p.pos_error = 0.05 * seen.dist + self_.pos_error;
+    // Same blend as for the ball: the log-quantised distance is off by up to 5 %, and a track seen a
+    // step or two ago predicts the position about as well at mid range.
+    const double measure_sigma = 0.03 * seen.dist + 0.05;
+    const bool recent = p.last_seen_step >= 0 && step_ - p.last_seen_step <= 2 && !canMove();
+    if (recent && (s.pos - p.pos).norm() < 3.0 * std::hypot(p.pos_error, measure_sigma) + 0.3) {
+      const double gain = p.pos_error * p.pos_error / (p.pos_error * p.pos_error + measure_sigma * measure_sigma);
+      p.pos += gain * (s.pos - p.pos);
+      p.pos_error = std::sqrt(1.0 - gain) * p.pos_error;
+    } else {
+      p.pos = s.pos;
+      p.pos_error = measure_sigma + self_.pos_error;
+    }
     p.last_seen_cycle = now;
     p.last_seen_step = step_;
     p.tackling = seen.tackling;

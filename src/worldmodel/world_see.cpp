@@ -23,6 +23,7 @@ bool shouldBeVisible(const Vec2& self_pos, AngleDeg head, ViewWidth width, const
 
 void WorldModel::applySee(const VisualObservation& see) {
   localise(see);
+  last_see_players_ = see.players;
   if (see.ball) {
     updateBallFromSee(*see.ball, see.time);
   } else if (ball_.everSeen() &&
@@ -76,12 +77,15 @@ void WorldModel::updateBallFromSee(const SeenBall& seen, int time) {
   const double gate = 3.0 * std::hypot(predicted_sigma, measure_sigma) + 0.2;
   // DISTCHG is rounded to 2 % of the distance per cycle: a velocity change beyond that means a kick.
   const bool velocity_agrees = !seen_vel || (*seen_vel - ball_.vel).norm() < 0.03 * seen.dist + 0.1;
-  if (recent && innovation < gate && velocity_agrees) {
+  // A player flagged as kicking (k) or tackling (t) in this see may have just moved the ball.
+  bool someone_kicked = false;
+  for (const SeenPlayer& p : last_see_players_) someone_kicked = someone_kicked || p.kicked || p.tackling;
+  if (recent && innovation < gate && velocity_agrees && !someone_kicked) {
     const double gain = predicted_sigma * predicted_sigma /
                         (predicted_sigma * predicted_sigma + measure_sigma * measure_sigma);
     ball_.pos += gain * (measured - ball_.pos);
     ball_.pos_error = std::sqrt(1.0 - gain) * predicted_sigma;
-    if (seen_vel) ball_.vel = 0.5 * (ball_.vel + *seen_vel);
+    if (seen_vel) ball_.vel = *seen_vel;
   } else {
     ball_.pos = measured;
     ball_.pos_error = measure_sigma + self_.pos_error;

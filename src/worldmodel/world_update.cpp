@@ -111,7 +111,7 @@ void WorldModel::advancePlayers() {
     const double decay = playerType(p.type_id < 0 ? 0 : p.type_id).player_decay;
     p.pos += p.vel;
     p.vel *= decay;
-    p.pos_error += 0.3;  // an unseen player may dash about 0.6 m per cycle
+    p.pos_error += 0.6;  // an unseen player may dash about 0.6 m per cycle
   }
 }
 

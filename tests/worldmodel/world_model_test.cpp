@@ -247,7 +247,9 @@ TEST(WorldModel, TracksAnonymousPlayersByNearestNeighbour) {
   ASSERT_EQ(wm.opponents().size(), 1u);
   EXPECT_EQ(wm.opponents()[0]->track_id, id);
   EXPECT_EQ(wm.opponents()[0]->unum, 9);
-  EXPECT_NEAR(wm.opponents()[0]->pos.x(), 24.0, 1e-6);
+  // Blended with the prediction (the track had no velocity), within the see's distance error at 34 m.
+  EXPECT_NEAR(wm.opponents()[0]->pos.x(), 24.0, 0.03 * 34.0 + 0.05);
+  EXPECT_LE(wm.opponents()[0]->pos.x(), 24.0);
 }
 
 TEST(WorldModel, BallRaceAndConfidence) {
