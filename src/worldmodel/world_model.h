@@ -137,7 +137,7 @@ class WorldModel {
   int last_sense_time_ = -1;
   long step_ = 0;  // sense_body count: simulator steps seen, including stoppage
   std::optional<BodySense> last_body_;
-  std::vector<SeenPlayer> last_see_players_;  // players of the see being applied (kick/tackle flags)
+  bool see_shows_kicker_ = false;  // the see being applied shows a player kicking or tackling
 };
 
 }  // namespace pg

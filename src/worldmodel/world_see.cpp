@@ -23,7 +23,8 @@ bool shouldBeVisible(const Vec2& self_pos, AngleDeg head, ViewWidth width, const
 
 void WorldModel::applySee(const VisualObservation& see) {
   localise(see);
-  last_see_players_ = see.players;
+  see_shows_kicker_ = std::any_of(see.players.begin(), see.players.end(),
+                                  [](const SeenPlayer& p) { return p.kicked || p.tackling; });
   if (see.ball) {
     updateBallFromSee(*see.ball, see.time);
   } else if (ball_.everSeen() &&
@@ -78,9 +79,7 @@ void WorldModel::updateBallFromSee(const SeenBall& seen, int time) {
   // DISTCHG is rounded to 2 % of the distance per cycle: a velocity change beyond that means a kick.
   const bool velocity_agrees = !seen_vel || (*seen_vel - ball_.vel).norm() < 0.03 * seen.dist + 0.1;
   // A player flagged as kicking (k) or tackling (t) in this see may have just moved the ball.
-  bool someone_kicked = false;
-  for (const SeenPlayer& p : last_see_players_) someone_kicked = someone_kicked || p.kicked || p.tackling;
-  if (recent && innovation < gate && velocity_agrees && !someone_kicked) {
+  if (recent && innovation < gate && velocity_agrees && !see_shows_kicker_) {
     const double gain = predicted_sigma * predicted_sigma /
                         (predicted_sigma * predicted_sigma + measure_sigma * measure_sigma);
     ball_.pos += gain * (measured - ball_.pos);
