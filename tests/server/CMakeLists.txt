@@ -3,7 +3,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt)
 endif()
 
 passgrad_add_test(server_log_test
-  SOURCES rcg_test.cpp
+  SOURCES rcg_test.cpp log_names_test.cpp
   LIBS server_log)
 
 passgrad_add_test(server_sensors_test
@@ -12,7 +12,7 @@ passgrad_add_test(server_sensors_test
 
 if(TARGET server_app)
   passgrad_add_test(server_protocol_test
-    SOURCES protocol_test.cpp
+    SOURCES protocol_test.cpp session_replay_test.cpp
     LIBS server_app)
 endif()
 if(TARGET server_app)

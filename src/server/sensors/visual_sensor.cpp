@@ -100,7 +100,9 @@ struct VisualSensor::Observer {
       return std::max(0.0, std::normal_distribution<double>(actual, sigma)(rng));
     }
     const double q_actual = std::exp(quantize(std::log(actual + kEps), qstep));
-    const double q_focus = std::exp(quantize(std::log(focus + kEps), qstep));
+    // With the default focus (the observer itself) both terms are the same number, and
+    // (x + x) / 2 == x exactly, so the second log/exp can be skipped without changing a bit.
+    const double q_focus = focus == actual ? q_actual : std::exp(quantize(std::log(focus + kEps), qstep));
     const double obs = std::max(0.0, actual - ((focus - q_focus) + (actual - q_actual)) / 2.0);
     return quantize(obs, 0.1);
   }
