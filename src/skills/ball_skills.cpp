@@ -31,15 +31,19 @@ double nearestOpponentDistance(const WorldModel& wm, const Vec2& p) {
 
 }  // namespace
 
-BodyCommand kickTo(const WorldModel& wm, const Vec2& target, double speed, int max_kicks) {
-  if (!wm.ballKickable()) return BodyCommand::none();
+KickPlan planKick(const WorldModel& wm, const Vec2& target, double speed, int max_kicks) {
+  if (!wm.ballKickable()) return {};
   const ServerParam& sp = wm.serverParam();
   const Vec2 direction = target - wm.ball().pos;
-  if (direction.norm() < 1e-6) return BodyCommand::none();
+  if (direction.norm() < 1e-6) return {};
   const Vec2 wanted = direction.normalized() * std::clamp(speed, 0.0, sp.ball_speed_max);
   // At our own set play the kicker may touch the ball only once (a second touch is a free kick fault).
   if (wm.isOurSetPlay()) max_kicks = 1;
-  const KickPlan plan = KickPlanner(sp, wm.self().type).plan(kickStateOf(wm), wanted, max_kicks);
+  return KickPlanner(sp, wm.self().type).plan(kickStateOf(wm), wanted, max_kicks);
+}
+
+BodyCommand kickTo(const WorldModel& wm, const Vec2& target, double speed, int max_kicks) {
+  const KickPlan plan = planKick(wm, target, speed, max_kicks);
   if (plan.steps.empty()) return BodyCommand::none();
   return BodyCommand::kick(plan.steps.front().power, plan.steps.front().dir);
 }

@@ -34,7 +34,11 @@ BodyCommand moveBeforeKickOff(const Vec2& position);
 BodyCommand intercept(const WorldModel& wm, const StaminaBudget& budget = {});
 // First kick of a plan that sends the ball towards `target` with speed `speed` (clamped to ball_speed_max).
 // At our own set play (kick-off, free kick ...) it plans a single kick: a second touch would be a fault.
+// A multi-kick plan only completes if the same kick is asked for again on the following cycles.
 BodyCommand kickTo(const WorldModel& wm, const Vec2& target, double speed, int max_kicks = 3);
+// The whole plan behind kickTo (empty when the ball is not kickable): steps.size() == 1 means the ball
+// leaves with this cycle's kick; final_vel is the planned ball velocity.
+KickPlan planKick(const WorldModel& wm, const Vec2& target, double speed, int max_kicks = 3);
 // Ball first speed for a pass over `distance` that arrives with at most `arrival_speed`.
 double passSpeed(double distance, const ServerParam& sp, double arrival_speed = 1.0);
 // Where to play a pass to a (possibly moving) receiver: its position in the cycles the ball needs,
@@ -64,8 +68,10 @@ struct LookCommands {
   std::optional<ViewWidth> change_view;
 };
 // Keep the head on the ball (and the play around it), given the body command of this cycle: the neck
-// angle is chosen relative to the body after that command, within [-90, 90]. Narrow view when the ball
-// is close and seen, wider when it is unsure or far.
+// angle is chosen relative to the body after that command, within [-90, 90]. While the ball rests at
+// our feet (sensed anyway within visible_distance) the head sweeps the play ahead instead; while the
+// ball is unsure the neck scans left/centre/right. Narrow view when the ball is close, seen and in
+// front, wide while it is lost, normal otherwise.
 LookCommands lookAtBallAndPlay(const WorldModel& wm, const BodyCommand& body_this_cycle);
 // body + the look commands in one set.
 CommandSet withLook(const WorldModel& wm, const BodyCommand& body);

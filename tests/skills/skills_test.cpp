@@ -134,6 +134,9 @@ TEST(Skills, KickPassAndShootWhenKickable) {
   // The pass goes roughly towards the receiver (a lead of a few metres at most).
   const double to_mate = (directionOf(mate->pos - wm.ball().pos) - wm.self().body).degrees();
   EXPECT_NEAR(pass.dir, to_mate, 12.0);
+  const KickPlan slow = planKick(wm, Vec2(20, 0), 1.0);
+  ASSERT_EQ(slow.steps.size(), 1u);  // a gentle kick leaves at once
+  EXPECT_NEAR(slow.final_vel.norm(), 1.0, 0.05);
   const BodyCommand shot = shoot(wm, shootTarget(wm));
   // The first kick of a shot may only set the ball up for the next one; the planned end speed counts.
   EXPECT_EQ(shot.kind, BodyCommand::Kind::Kick);
