@@ -307,6 +307,35 @@ TEST(Protocol, ReconnectTakesOverTheSlotAndByeEndsTheSensors) {
   EXPECT_TRUE(receiveAll(second, 200ms).empty()) << "no sensors after bye";
 }
 
+TEST(Protocol, FullstateHasTheFixtureStructure) {
+  TestServer server({"server::synch_mode=true", "server::fullstate_l=true"});
+  UdpClient a, b;
+  a.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(a, "(ok synch_see)");
+  b.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(b, "(ok synch_see)");
+  std::string fullstate;
+  for (int k = 0; k < 3; ++k) {
+    for (const auto& m : receiveUntil(a, "(think)"))
+      if (m.rfind("(fullstate ", 0) == 0) fullstate = m;
+    receiveUntil(b, "(think)");
+    a.send("(done)");
+    b.send("(done)");
+  }
+  // The real server's first fullstate of the physics trace: two left players, nothing moved yet.
+  std::ifstream in(std::string(PASSGRAD_TEST_DATA_DIR) + "/rcssserver-19/physics-noise-off-raw.log");
+  std::string want;
+  for (std::string line; std::getline(in, line) && want.empty();)
+    if (const auto at = line.find("(fullstate "); line.rfind("recv ", 0) == 0 && at != std::string::npos)
+      want = line.substr(at);
+  ASSERT_FALSE(want.empty());
+  ASSERT_FALSE(fullstate.empty());
+  EXPECT_EQ(shapeOf(fullstate), shapeOf(want)) << fullstate << "\n" << want;
+  EXPECT_NE(fullstate.find("((p l 1 0) -3 -37 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600))"),
+            std::string::npos)
+      << fullstate;
+}
+
 TEST(Protocol, RealTimeModeStepsEvery100msAndExecutesOnArrival) {
   TestServer server({});
   UdpClient c;
