@@ -1,6 +1,7 @@
 #include "server/net/scripted_players.h"
 
-#include <poll.h>
+#include <sys/epoll.h>
+#include <unistd.h>
 
 namespace pg::server {
 
@@ -28,37 +29,43 @@ std::optional<std::string> ScriptedPlayers::connect(int port, const std::string&
 }
 
 long ScriptedPlayers::serve(const Script& script, std::chrono::milliseconds idle, const std::function<bool()>& stop) {
-  std::vector<pollfd> fds;
-  for (const auto& p : players_) fds.push_back({p->client.fd(), POLLIN, 0});
+  const int ep = ::epoll_create1(EPOLL_CLOEXEC);
+  for (std::size_t i = 0; i < players_.size(); ++i) {
+    epoll_event ev{};
+    ev.events = EPOLLIN;
+    ev.data.u64 = i;
+    ::epoll_ctl(ep, EPOLL_CTL_ADD, players_[i]->client.fd(), &ev);
+  }
   long answered = 0;
   std::vector<std::string> inbox;
+  epoll_event events[64];
   while (!(stop && stop())) {
-    const int ready = ::poll(fds.data(), fds.size(), static_cast<int>(idle.count()));
+    const int ready = ::epoll_wait(ep, events, 64, static_cast<int>(idle.count()));
     if (ready <= 0) break;
-    for (std::size_t i = 0; i < fds.size(); ++i) {
-      if (!(fds[i].revents & POLLIN)) continue;
-      ScriptedPlayer& p = *players_[i];
+    for (int e = 0; e < ready; ++e) {
+      ScriptedPlayer& p = *players_[events[e].data.u64];
       inbox.clear();
       p.client.receiveQueued(inbox);
-      for (auto* m = inbox.data(); m != inbox.data() + inbox.size(); ++m) {
-        if (m->rfind("(think)", 0) == 0) {
+      for (std::string& m : inbox) {
+        if (m.rfind("(think)", 0) == 0) {
           p.client.send(script ? script(p, p.thinks) + "(done)" : std::string("(done)"));
           ++p.thinks;
           ++answered;
-        } else if (m->rfind("(sense_body ", 0) == 0) {
+        } else if (m.rfind("(sense_body ", 0) == 0) {
           ++p.sense_bodies;
-          p.last_sense_body = std::move(*m);
-        } else if (m->rfind("(see ", 0) == 0) {
+          p.last_sense_body = std::move(m);
+        } else if (m.rfind("(see ", 0) == 0) {
           ++p.sees;
-          p.last_see = std::move(*m);
-        } else if (m->rfind("(hear ", 0) == 0) {
+          p.last_see = std::move(m);
+        } else if (m.rfind("(hear ", 0) == 0) {
           ++p.hears;
-        } else if (m->rfind("(error", 0) == 0) {
+        } else if (m.rfind("(error", 0) == 0) {
           ++p.errors;
         }
       }
     }
   }
+  ::close(ep);
   return answered;
 }
 
