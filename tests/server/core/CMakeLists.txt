@@ -11,6 +11,7 @@ passgrad_add_test(server_core_tests
     referee_sequence_test.cpp
     determinism_test.cpp
     full_game_test.cpp
+    noise_test.cpp
     robustness_test.cpp
     session_replay_test.cpp
     trainer_commands_test.cpp
