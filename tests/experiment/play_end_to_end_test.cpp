@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <regex>
 #include <string>
@@ -46,7 +47,9 @@ TEST(PlayCommand, PrintsTheScoreLineAndWritesAResultRow) {
 }
 
 TEST(PlayCommand, RealServerAndPlayerShortGame) {
-  const fs::path bin = PASSGRAD_BIN_DIR;
+  // The build folder's bin/ by default; PASSGRAD_E2E_BIN_DIR points elsewhere (e.g. another build).
+  const char* override_dir = std::getenv("PASSGRAD_E2E_BIN_DIR");
+  const fs::path bin = override_dir ? fs::path(override_dir) : fs::path(PASSGRAD_BIN_DIR);
   if (!fs::exists(bin / "soccer_server") || !fs::exists(bin / "player"))
     GTEST_SKIP() << "build/bin/soccer_server or build/bin/player is not built in this build folder";
   const TempDir dir;

@@ -169,5 +169,15 @@ TEST(Table1, RowsAgainstTheRandomReference) {
   EXPECT_NE(csv.find("\n5,2,2,0,0,5,0,1.0000,"), std::string::npos) << csv;
 }
 
+TEST(Table1, NoTestAgainstADegenerateReference) {
+  std::map<int, std::vector<GameRecord>> by_n;
+  by_n[0] = {record(1, Side::Left, 0, 0), record(2, Side::Right, 0, 0)};  // no win at N = 0
+  by_n[1] = {record(1, Side::Left, 1, 0)};
+  const auto rows = buildTable1(by_n);
+  EXPECT_FALSE(rows[1].p_value);
+  EXPECT_NE(table1Markdown(rows).find("| 1 | 1 | 1-0-0 | 1-0 | 1.00 [0.21, 1.00] | - |"), std::string::npos)
+      << table1Markdown(rows);
+}
+
 }  // namespace
 }  // namespace pg::experiment

@@ -25,6 +25,12 @@ std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>
     by_n[n] = loaded.records;
   }
   const auto rows = buildTable1(by_n);
+  if (const auto it = by_n.find(0); it != by_n.end() && !it->second.empty()) {
+    const SeriesSummary reference = summarize(it->second);
+    if (reference.wins == 0 || reference.wins == reference.games)
+      notes.push_back("the N = 0 win rate is " + std::to_string(reference.wins) + "/" + std::to_string(reference.games) +
+                      ", so no p-value is given (a rate of 0 or 1 admits no test)");
+  }
   const auto learned = loadResults(LearningLayout(run).results(), learningCsvHeader());
 
   std::vector<fs::path> written;

@@ -42,7 +42,8 @@ std::vector<Table1Row> buildTable1(const std::map<int, std::vector<GameRecord>>&
     row.n = n;
     row.ours = summarize(records);
     row.win_rate_interval = wilsonInterval(row.ours.wins, row.ours.games);
-    if (n != 0 && reference && row.ours.games > 0) {
+    // A reference rate of 0 or 1 makes every outcome certain or impossible: no test is meaningful.
+    if (n != 0 && reference && row.ours.games > 0 && reference->wins > 0 && reference->wins < reference->games) {
       const double p0 = static_cast<double>(reference->wins) / reference->games;
       row.p_value = binomialUpperTail(row.ours.wins, row.ours.games, p0);
     }

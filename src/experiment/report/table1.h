@@ -24,7 +24,8 @@ struct Table1Row {
   int n = 0;
   SeriesSummary ours;
   Interval win_rate_interval;      // 95 % Wilson interval of ours.wins / ours.games
-  std::optional<double> p_value;   // P(X >= wins) under the N = 0 win rate; none for N = 0 itself
+  // P(X >= wins) under the N = 0 win rate; none for N = 0 itself and when that rate is 0 or 1.
+  std::optional<double> p_value;
   std::optional<PaperRow> paper;
 };
 
