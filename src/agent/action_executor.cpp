@@ -20,7 +20,9 @@ struct Executor {
   BodyCommand operator()(const intent::Teleport& t) const { return skills::moveBeforeKickOff(t.pos); }
   BodyCommand operator()(const intent::FaceBall&) const { return faceBall(wm); }
   BodyCommand operator()(const intent::SearchBall&) const { return skills::searchBall(wm); }
-  BodyCommand operator()(const intent::InterceptBall&) const { return skills::intercept(wm, chase()); }
+  BodyCommand operator()(const intent::InterceptBall& i) const {
+    return skills::intercept(wm, i.urgent ? skills::StaminaBudget::unlimited() : chase());
+  }
   BodyCommand operator()(const intent::Pass& p) const {
     if (p.receiver_unum > 0)
       if (const Player* mate = wm.teammate(p.receiver_unum)) return skills::passTo(wm, *mate);

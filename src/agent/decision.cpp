@@ -13,17 +13,20 @@ constexpr double kGoalHalfWidth = 7.01;  // goal_width / 2
 
 bool isKickOff(PlayMode m) { return m == PlayMode::KickOffLeft || m == PlayMode::KickOffRight; }
 
-// Power for running to a position: hurry when far, save stamina when nearly there.
-double positioningPower(double distance) {
-  if (distance > 10.0) return 100.0;
-  if (distance > 4.0) return 70.0;
-  return 40.0;
+// Power for running to a position: hurry only when far and fresh, and stay near the power that
+// stamina recovery sustains otherwise (stamina_inc_max 45 per cycle), so that the players still have
+// the legs to chase the ball and take set plays late in a half.
+double positioningPower(double distance, double stamina) {
+  const bool fresh = stamina > 5000.0;
+  if (distance > 10.0) return fresh ? 100.0 : 60.0;
+  if (distance > 4.0) return fresh ? 60.0 : 45.0;
+  return 30.0;
 }
 
 Intent goToPosition(const Situation& s, const Vec2& target) {
   const double d = (target - s.self_pos).norm();
-  if (d < 1.0) return intent::FaceBall{};
-  return intent::GoTo{target, positioningPower(d), 1.0};
+  if (d < 1.5) return intent::FaceBall{};
+  return intent::GoTo{target, positioningPower(d, s.stamina), 1.5};
 }
 
 // Where the goalie sends a caught or controlled ball: up the wing away from most opponents.
@@ -40,7 +43,7 @@ Intent setPlayOrPositioning(const Situation& s, DecisionContext& c) {
   const bool theirs = !ours && (s.theirSetPlay() || ballAwardedTo(s.mode, opposite(s.our_side)));
   if (s.ourSetPlay() && isSetPlayTaker(s, c.settings.set_play_urgency_cycles)) {
     if (s.ball_kickable) return kickableAction(s, c);
-    return intent::InterceptBall{};
+    return intent::InterceptBall{true};
   }
   // At a kick-off everyone stays in our half; the keep-away push below then points away from the
   // centre spot, so it cannot bring a player back across the halfway line.

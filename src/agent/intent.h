@@ -12,7 +12,8 @@ namespace intent {
 struct Teleport { Vec2 pos; };            // (move) to a formation position
 struct FaceBall {};                       // stand still, body towards the ball
 struct SearchBall {};                     // the ball is lost: look for it
-struct InterceptBall {};                  // run to the ball's earliest reachable point
+// Run to the ball's earliest reachable point; `urgent` (a set play to take) spends all stamina.
+struct InterceptBall { bool urgent = false; };
 struct Pass { int receiver_unum = 0; Vec2 target = Vec2::Zero(); };  // receiver 0: kick to the point
 struct Dribble { Vec2 toward = Vec2::Zero(); };
 struct Shoot { Vec2 target = Vec2::Zero(); };

@@ -44,7 +44,9 @@ TEST_F(DecisionTest, FastestTeammateInterceptsOthersPosition) {
   // 8 is faster: 7 goes to its strategic position.
   EXPECT_TRUE(std::holds_alternative<intent::GoTo>(run(s)));
   s.self_intercept_cycles = 4;
-  EXPECT_TRUE(std::holds_alternative<intent::InterceptBall>(run(s)));
+  const Intent chase = run(s);
+  ASSERT_TRUE(std::holds_alternative<intent::InterceptBall>(chase));
+  EXPECT_FALSE(std::get<intent::InterceptBall>(chase).urgent);  // in play it keeps a stamina reserve
   // A tie: both go (neither waits for the other).
   s.self_intercept_cycles = 5;
   EXPECT_TRUE(std::holds_alternative<intent::InterceptBall>(run(s)));

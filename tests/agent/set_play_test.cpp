@@ -26,7 +26,9 @@ TEST_F(SetPlayTest, NearestPlayerTakesOurKickIn) {
   s.cycles_in_mode = 2;
   s.teammates = {mate(9, Vec2(5.0, 22.0)), mate(10, Vec2(20.0, 10.0))};
   EXPECT_TRUE(isSetPlayTaker(s, 30));
-  EXPECT_TRUE(std::holds_alternative<intent::InterceptBall>(run(s)));
+  const Intent go = run(s);
+  ASSERT_TRUE(std::holds_alternative<intent::InterceptBall>(go));
+  EXPECT_TRUE(std::get<intent::InterceptBall>(go).urgent);  // the kick must not wait for stamina
   // Once at the ball it kicks as in play on (11 is a forward: shoot).
   s.ball_kickable = true;
   EXPECT_TRUE(std::holds_alternative<intent::Shoot>(run(s)));
@@ -113,13 +115,10 @@ TEST_F(SetPlayTest, TheirSetPlayKeepsTheDistance) {
   s.self_unum = 8;
   s.ball_pos = Vec2(0.0, 0.0);
   s.self_pos = Vec2(-20.0, 0.0);
-  for (double bx : {0.0}) {
-    s.ball_pos.x() = bx;
-    const Intent m = run(s);
-    ASSERT_TRUE(std::holds_alternative<intent::GoTo>(m));
-    EXPECT_GE(std::get<intent::GoTo>(m).pos.norm(), 9.15);
-    EXPECT_LE(std::get<intent::GoTo>(m).pos.x(), 0.0);
-  }
+  const Intent m = run(s);
+  ASSERT_TRUE(std::holds_alternative<intent::GoTo>(m));
+  EXPECT_GE(std::get<intent::GoTo>(m).pos.norm(), 9.15);
+  EXPECT_LE(std::get<intent::GoTo>(m).pos.x(), 0.0);
 }
 
 TEST_F(SetPlayTest, KeepAwayGeometry) {
