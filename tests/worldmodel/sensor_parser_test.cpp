@@ -1,8 +1,11 @@
 #include "worldmodel/sensor_parser.h"
+#include "worldmodel/world_model.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <random>
 #include <string>
 
 #include "fixture_lines.h"
@@ -202,6 +205,45 @@ TEST(SensorParser, MalformedInputGivesAnErrorNotACrash) {
     EXPECT_TRUE(std::holds_alternative<MalformedMessage>(parser.parse(text))) << text;
   // The parser is still usable afterwards.
   EXPECT_TRUE(std::holds_alternative<ThinkMessage>(parser.parse(std::string("(think)\0", 8))));
+}
+
+}  // namespace
+}  // namespace pg
+
+namespace pg {
+namespace {
+
+// Damaged copies of every captured message (characters dropped, swapped in, cut off) must give either a
+// message or a MalformedMessage, and the world model must take whatever parses without crashing.
+TEST(SensorParser, MutatedMessagesNeverCrashTheParserOrTheModel) {
+  std::mt19937 rng(20261212);
+  SensorParser parser;
+  WorldModel wm("Alpha");
+  const char noise[] = "() \"-.0123456789e+abcfglrpbtkBFGP";
+  int malformed = 0, total = 0;
+  for (const auto& line : test::readLines("session-v19.log")) {
+    if (!line.starts_with("recv")) continue;
+    const std::string text = recvText(line);
+    for (int round = 0; round < 6; ++round) {
+      std::string damaged = text;
+      const int edits = 1 + static_cast<int>(rng() % 4);
+      for (int e = 0; e < edits && !damaged.empty(); ++e) {
+        const std::size_t at = rng() % damaged.size();
+        switch (rng() % 3) {
+          case 0: damaged.erase(at, 1); break;
+          case 1: damaged[at] = noise[rng() % (sizeof noise - 1)]; break;
+          default: damaged.resize(at); break;
+        }
+      }
+      const SensorMessage m = parser.parse(damaged);
+      ++total;
+      malformed += std::holds_alternative<MalformedMessage>(m) ? 1 : 0;
+      wm.apply(m);
+    }
+  }
+  EXPECT_GT(total, 2000);
+  EXPECT_GT(malformed, total / 4);  // most damage is detected
+  EXPECT_TRUE(std::isfinite(wm.self().pos.x()) && std::isfinite(wm.ball().pos.x()));
 }
 
 }  // namespace
