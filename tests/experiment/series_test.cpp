@@ -175,9 +175,14 @@ TEST(LearningSeries, ResumesAfterAFailedGameWithoutLosingOrDoubling) {
   EXPECT_EQ(records[1].seed, 2u);
   EXPECT_NE(log.str().find("put back"), std::string::npos) << log.str();
   EXPECT_NE(log.str().find("game 3 of 3: PGLearn "), std::string::npos) << log.str();
-  // The text logs of series games are not kept, the game logs are.
-  EXPECT_FALSE(fs::exists(gameFolder(config.out, "learn", 3) / "fake.rcl"));
-  EXPECT_TRUE(findGameLog(gameFolder(config.out, "learn", 3)));
+  // The text logs of series games are not kept, the game logs are (gzipped when gzip is installed).
+  const fs::path game3 = gameFolder(config.out, "learn", 3);
+  EXPECT_FALSE(fs::exists(game3 / "fake.rcl"));
+  const bool gzipped = fs::exists(game3 / "PGLearn_0-vs-PGRandom_1.rcg.gz");
+  EXPECT_TRUE(gzipped || fs::exists(game3 / "PGLearn_0-vs-PGRandom_1.rcg"));
+  if (!findInPath("gzip").empty()) {
+    EXPECT_TRUE(gzipped);
+  }
 
   // Nothing is left to play.
   std::ostringstream again;

@@ -49,6 +49,7 @@ struct GameOptionValues {
   long timeout = 0;
   std::vector<std::string> server_args, player_args;
   bool keep_text_logs = false;
+  bool no_gzip = false;
   int attempts = 2;
 };
 
@@ -63,6 +64,7 @@ void addGameOptions(po::options_description& d, GameOptionValues& v) {
       ("server-arg", po::value(&v.server_args)->composing(), "extra server argument, e.g. server::coach=false")
       ("player-arg", po::value(&v.player_args)->composing(), "extra argument for every player")
       ("keep-text-logs", po::bool_switch(&v.keep_text_logs), "keep the .rcl of series games")
+      ("no-gzip", po::bool_switch(&v.no_gzip), "leave the .rcg of series games uncompressed")
       ("attempts", po::value(&v.attempts), "times a failing game is tried (default 2)");
 }
 
@@ -81,6 +83,7 @@ GameSettings toSettings(const GameOptionValues& v, const InstallPaths& install) 
   s.server_args = v.server_args;
   s.player_args = v.player_args;
   s.keep_text_logs = v.keep_text_logs;
+  s.gzip_game_logs = !v.no_gzip;
   s.attempts = v.attempts;
   return s;
 }

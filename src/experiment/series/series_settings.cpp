@@ -1,6 +1,10 @@
 #include "experiment/series/series_settings.h"
 
 #include <cstdio>
+#include <thread>
+
+#include "experiment/run/child_process.h"
+#include "experiment/util/files.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
@@ -46,10 +50,24 @@ GameRecord seriesRecord(int game, const GameOutcome& outcome, std::uint64_t seed
 }
 
 void tidyGameFolder(const GameSettings& settings, const fs::path& game_dir) {
-  if (settings.keep_text_logs) return;
   std::error_code error;
-  for (const auto& entry : fs::directory_iterator(game_dir, error))
-    if (entry.path().extension() == ".rcl") fs::remove(entry.path(), error);
+  std::vector<fs::path> game_logs;
+  for (const auto& entry : fs::directory_iterator(game_dir, error)) {
+    if (entry.path().extension() == ".rcl" && !settings.keep_text_logs) fs::remove(entry.path(), error);
+    if (entry.path().extension() == ".rcg") game_logs.push_back(entry.path());
+  }
+  const fs::path gzip = settings.gzip_game_logs ? findInPath("gzip") : fs::path();
+  if (gzip.empty()) return;
+  for (const auto& log : game_logs) {
+    try {
+      ChildProcess compressor(LaunchSpec{gzip, {"-f", log.string()}, game_dir / "gzip.log", {}, {}});
+      while (compressor.running()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    } catch (const std::exception&) {
+      // An uncompressed log is still a log: nothing is lost.
+    }
+  }
+  if (fs::exists(game_dir / "gzip.log") && fs::file_size(game_dir / "gzip.log", error) == 0)
+    fs::remove(game_dir / "gzip.log", error);
 }
 
 fs::path gameFolder(const fs::path& out, const std::string& prefix, int game) {
