@@ -5,7 +5,9 @@
 //
 // Per cycle (synch mode): hear(referee)* -> sense_body -> hear(players)* -> see? -> think.
 // applyBodySense advances everything by one step (self by the reported speed and the commands sent,
-// ball and players by their decay models), applySee then corrects what was seen.
+// ball and players by their decay models), applySee then corrects what was seen. So every sense_body
+// must be one simulator step: do not feed the reply to an explicit (sense_body) command.
+// Player pointers and spans returned below stay valid only until the next apply*() call.
 #include <optional>
 #include <span>
 #include <string>
