@@ -41,7 +41,10 @@ Intent setPlayOrPositioning(const Situation& s, DecisionContext& c) {
   Vec2 target = strategicPositionOf(s, c.formations);
   const bool ours = s.ourSetPlay() || ballAwardedTo(s.mode, s.our_side);
   const bool theirs = !ours && (s.theirSetPlay() || ballAwardedTo(s.mode, opposite(s.our_side)));
-  if (s.ourSetPlay() && isSetPlayTaker(s, c.settings.set_play_urgency_cycles)) {
+  // Our kick-off is taken by the player placed nearest the centre spot by the kick-off formation: the
+  // players' world models may still hold where everyone stood before a goal.
+  const bool kick_off_taker = s.ourKickOff() && s.self_unum == kickOffTaker(c.formations);
+  if (s.ourSetPlay() && (kick_off_taker || isSetPlayTaker(s, c.settings.set_play_urgency_cycles))) {
     if (s.ball_kickable) return kickableAction(s, c);
     return intent::InterceptBall{true};
   }
@@ -75,6 +78,13 @@ bool selfInterceptsBall(const Situation& s) {
   return std::none_of(s.teammates.begin(), s.teammates.end(), [&](const KnownPlayer& m) {
     return (!m.goalie || goalie_counts) && (m.pos - s.ball_pos).norm() < own;
   });
+}
+
+int kickOffTaker(const FormationSet& formations) {
+  int best = 1;
+  for (int u = 1; u <= kTeamSize; ++u)
+    if (formations.kickOff().home[u - 1].norm() < formations.kickOff().home[best - 1].norm()) best = u;
+  return best;
 }
 
 double offsideLineOf(const Situation& s) {

@@ -34,6 +34,8 @@ Intent decide(const Situation& s, DecisionContext& context);
 // Parts of the decision, exposed for tests.
 bool selfInterceptsBall(const Situation& s);
 double offsideLineOf(const Situation& s);
+// The uniform number whose kick-off position is nearest the centre spot.
+int kickOffTaker(const FormationSet& formations);
 Vec2 strategicPositionOf(const Situation& s, const FormationSet& formations);
 Intent kickableAction(const Situation& s, DecisionContext& context);
 

@@ -36,6 +36,12 @@ Situation situationFrom(const WorldModel& wm, int cycles_in_mode) {
   s.ball_known = wm.ballConfidence() >= kBallKnownConfidence;
   s.ball_pos = wm.ball().pos;
   s.ball_vel = wm.ball().vel;
+  if (s.mode == PlayMode::KickOffLeft || s.mode == PlayMode::KickOffRight) {
+    // The referee has put the ball on the centre spot, whether we have seen it there yet or not.
+    s.ball_pos = Vec2::Zero();
+    s.ball_vel = Vec2::Zero();
+    s.ball_known = true;
+  }
   s.ball_kickable = wm.ballKickable();
   s.ball_catchable = wm.ballCatchable();
   s.self_intercept_cycles = wm.selfIntercept().cycles;

@@ -94,6 +94,15 @@ TEST_F(SetPlayTest, OurKickOffIsTakenByTheNearest) {
   else EXPECT_TRUE(std::holds_alternative<intent::FaceBall>(i));
 }
 
+TEST_F(SetPlayTest, KickOffTakerFollowsTheFormationEvenWithStalePositions) {
+  EXPECT_EQ(kickOffTaker(formations), 10);
+  // Player 10's world model still places it far away and a teammate next to the centre spot.
+  Situation s = playOn(10, Vec2(40.0, 10.0), Vec2(0.0, 0.0));
+  s.mode = PlayMode::KickOffLeft;
+  s.teammates = {mate(7, Vec2(-1.0, 1.0))};
+  EXPECT_TRUE(std::holds_alternative<intent::InterceptBall>(run(s)));
+}
+
 TEST_F(SetPlayTest, TheirSetPlayKeepsTheDistance) {
   // The ball lies near player 7's strategic position; it must stand at least 9.15 m away.
   Situation s = playOn(7, Vec2(-14.0, -7.0), Vec2(-12.0, -6.0));
