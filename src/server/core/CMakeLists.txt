@@ -9,6 +9,7 @@ add_library(server_core
   command_parser.cpp
   command_executor.cpp
   trainer_commands.cpp
+  coach_commands.cpp
   referee/field_areas.cpp
   referee/referees.cpp
   referee/time_rule.cpp

@@ -180,18 +180,22 @@ void Simulation::changePlayerType(PlayerId id, int type) {
 // At the first kick-off each team's goalie, then the others by uniform number, get the lowest type
 // not yet used pt_max times (spec 4.6).
 void Simulation::assignPlayerTypes() {
+  for (Side side : {Side::Left, Side::Right}) {
+    std::vector<int>& used = type_used_count_[sideIndex(side)];
+    used.assign(types_.size(), 0);
+    for (const PlayerState& p : state_.players)
+      if (p.id.side == side && p.connected && p.type != 0) ++used[p.type];
+  }
   if (pp_.allow_mult_default_type || (sp_.nr_normal_halfs == 0 && sp_.nr_extra_halfs == 0)) return;
   for (Side side : {Side::Left, Side::Right}) {
     if (!teamEnabled(side)) continue;
-    std::vector<int> used(types_.size(), 0);
+    std::vector<int>& used = type_used_count_[sideIndex(side)];  // types chosen by a coach keep their slot
     std::vector<PlayerState*> order;
     for (PlayerState& p : state_.players) {
       if (p.id.side != side || !p.connected) continue;
       if (p.goalie) order.insert(order.begin(), &p);
       else order.push_back(&p);
     }
-    for (PlayerState* p : order)
-      if (p->type != 0) ++used[p->type];  // types already chosen by a coach keep their slot
     for (PlayerState* p : order) {
       if (p->type != 0 && used[p->type] <= pp_.pt_max) continue;
       for (int t = 0; t < static_cast<int>(types_.size()); ++t) {

@@ -66,6 +66,9 @@ class Simulation {
   // --- commands ---
   CommandResult executePlayerCommands(PlayerId id, std::string_view datagram);
   TrainerResult executeTrainerCommand(std::string_view datagram);
+  // Online coach `(change_player_type UNUM TYPE)` for the coach of `side`, with the real server's
+  // limits (not in play_on, subs_max, pt_max); returns the reply, e.g. "(ok change_player_type 3 5)".
+  std::string onlineCoachChangePlayerType(Side side, int unum, int type);
 
   // --- game flow ---
   void startKickOff();  // trainer (start) / monitor (dispstart) / auto mode
@@ -133,6 +136,8 @@ class Simulation {
   bool trainer_ear_ = false;
   bool trainer_eye_ = false;
   bool flags_stale_ = false;
+  std::array<int, 2> subs_count_{0, 0};                 // online-coach substitutions after the first kick-off
+  std::array<std::vector<int>, 2> type_used_count_;      // per type: assignments since the first kick-off
 };
 
 }  // namespace pg::server

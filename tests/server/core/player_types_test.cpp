@@ -91,3 +91,31 @@ TEST(PlayerTypes, AllowMultDefaultTypeKeepsEveryoneAtTypeZero) {
 
 }  // namespace
 }  // namespace pg::server::test
+
+namespace pg::server::test {
+namespace {
+
+TEST(OnlineCoachSubstitution, LimitsOfTheRealServer) {
+  Simulation sim(ServerParam{}, fixturePlayerParams(false), 3, false);
+  for (int i = 0; i < 5; ++i) sim.connect("Alpha", i == 0, 19);
+  sim.connect("Beta", false, 19);
+  // Before the first kick-off substitutions are free.
+  EXPECT_EQ(sim.onlineCoachChangePlayerType(Side::Left, 2, 7), "(ok change_player_type 2 7)");
+  EXPECT_EQ(sim.onlineCoachChangePlayerType(Side::Left, 3, 7), "(warning max_of_that_type_on_field)");
+  EXPECT_EQ(sim.onlineCoachChangePlayerType(Side::Left, 3, 18), "(error out_of_range_player_type)");
+  EXPECT_EQ(sim.onlineCoachChangePlayerType(Side::Left, 9, 4), "(warning no_such_player)");
+  sim.startKickOff();
+  EXPECT_EQ(sim.state().player({Side::Left, 2}).type, 7);  // a coach's choice survives the assignment
+  sim.mutableState().game.play_mode = PlayMode::PlayOn;
+  sim.step();
+  EXPECT_EQ(sim.onlineCoachChangePlayerType(Side::Left, 3, 12), "(warning cannot_sub_while_playon)");
+  sim.mutableState().game.play_mode = PlayMode::KickInLeft;
+  EXPECT_EQ(sim.onlineCoachChangePlayerType(Side::Left, 3, 12), "(ok change_player_type 3 12)");
+  EXPECT_EQ(sim.onlineCoachChangePlayerType(Side::Left, 4, 12), "(warning no_left_of_that_type)");
+  EXPECT_EQ(sim.onlineCoachChangePlayerType(Side::Left, 4, 13), "(ok change_player_type 4 13)");
+  EXPECT_EQ(sim.onlineCoachChangePlayerType(Side::Left, 5, 14), "(ok change_player_type 5 14)");
+  EXPECT_EQ(sim.onlineCoachChangePlayerType(Side::Left, 1, 15), "(warning no_subs_left)");  // subs_max = 3
+}
+
+}  // namespace
+}  // namespace pg::server::test
