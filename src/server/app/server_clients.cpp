@@ -26,12 +26,14 @@ bool startsWith(std::string_view text, std::string_view prefix) {
   return trimmedFront(text).substr(0, prefix.size()) == prefix;
 }
 
-bool containsDone(std::string_view text) {
-  if (text.find("done") == std::string_view::npos) return false;
+// True when one of the datagram's top-level expressions is `(done)` or `(bye)`: either ends the
+// client's think phase (a bye'd player is not waited for).
+bool endsThinkPhase(std::string_view text) {
+  if (text.find("done") == std::string_view::npos && text.find("bye") == std::string_view::npos) return false;
   thread_local sexp::Document doc;
   if (doc.parse(text)) return false;
   for (sexp::Node n : doc.root())
-    if (n.isList() && n.size() == 1 && n.head() == "done") return true;
+    if (n.isList() && n.size() == 1 && (n.head() == "done" || n.head() == "bye")) return true;
   return false;
 }
 
@@ -121,7 +123,7 @@ void ServerApp::onPlayerDatagram(int index, std::string_view bytes) {
     // Kept until the step and executed in player order, so that a seeded game does not depend on
     // the order in which datagrams of one think phase happen to arrive.
     c->pending.emplace_back(bytes);
-    if (containsDone(withoutTerminator(bytes))) c->done = true;
+    if (endsThinkPhase(withoutTerminator(bytes))) c->done = true;
     return;
   }
   executePlayer(index, bytes);
@@ -204,7 +206,7 @@ void ServerApp::onTrainerDatagram(std::string_view bytes) {
   if (!trainer_ || bytes.empty()) return;
   if (sim_.serverParam().synch_mode) {
     trainer_->pending.emplace_back(bytes);
-    if (containsDone(withoutTerminator(bytes))) trainer_->done = true;
+    if (endsThinkPhase(withoutTerminator(bytes))) trainer_->done = true;
     return;
   }
   executeTrainer(bytes);
