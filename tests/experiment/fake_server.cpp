@@ -1,7 +1,7 @@
 // A stand-in for the soccer server in the experiment tests: it takes the server's command line, opens
 // the player port, collects the (init TEAM ...) datagrams, writes a game log whose final score follows
 // from player::random_seed, prints the RESULT line and exits. fake::hang=true makes it never end;
-// fake::hang_seed=S does that only for that seed.
+// fake::crash_seed=S makes the game with that seed end without a log or a result (exit code 3).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -28,8 +28,8 @@ int main(int argc, char** argv) {
   const int port = std::stoi(options.at("server::port"));
   const std::filesystem::path dir = options.at("server::game_log_dir");
   const long seed = std::stol(options.at("player::random_seed"));
-  const bool hang = options["fake::hang"] == "true" ||
-                    (options.count("fake::hang_seed") && std::stol(options["fake::hang_seed"]) == seed);
+  const bool hang = options["fake::hang"] == "true";
+  const bool crash = options.count("fake::crash_seed") && std::stol(options["fake::crash_seed"]) == seed;
 
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
   sockaddr_in address{};
@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   }
   std::cout << "fake_server: " << inits << " players" << std::endl;
   while (hang) std::this_thread::sleep_for(std::chrono::seconds(1));
+  if (crash) return 3;
   if (teams.size() < 2) teams.resize(2, "null");
   const long left = seed % 3, right = (seed / 3) % 3;
   const auto rcg = dir / (teams[0] + "_" + std::to_string(left) + "-vs-" + teams[1] + "_" + std::to_string(right) + ".rcg");

@@ -150,9 +150,8 @@ TEST(LearningSeries, ResumesAfterAFailedGameWithoutLosingOrDoubling) {
   config.checkpoints = {1, 3};
   config.game = fakeSettings(dir.path());
   config.game.attempts = 1;
-  config.game.timeout = std::chrono::seconds(4);
-  // Game 2 (seed 2) never ends: the run stops there, as if killed, after its players saved once.
-  config.game.server_args = {"fake::hang_seed=2"};
+  // Game 2 (seed 2) breaks off: the run stops there, as if killed, after its players saved once.
+  config.game.server_args = {"fake::crash_seed=2"};
   std::ostringstream log;
   EXPECT_THROW(runLearning(config, ports, log), GameError);
   const LearningLayout layout(config.out);
