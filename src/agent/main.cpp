@@ -1,4 +1,5 @@
 // build/bin/player: one player of the team (see PlayerOptions for the command line).
+#include <filesystem>
 #include <iostream>
 #include <random>
 
@@ -6,8 +7,17 @@
 #include "agent/player_options.h"
 #include "formations/formation.h"
 
+namespace {
+// The project folder when the program runs as <root>/build*/bin/player, for finding conf/ from anywhere.
+std::string projectRoot() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : exe.parent_path().parent_path().parent_path().string();
+}
+}  // namespace
+
 int main(int argc, char** argv) {
-  const pg::OptionsResult parsed = pg::parsePlayerOptions(argc, argv);
+  const pg::OptionsResult parsed = pg::parsePlayerOptions(argc, argv, projectRoot());
   if (const auto* help = std::get_if<pg::HelpRequested>(&parsed)) {
     std::cout << help->text << "\n";
     return 0;

@@ -48,6 +48,15 @@ po::options_description describe(PlayerOptions& o) {
 
 OptionsError fail(const std::string& message) { return OptionsError{message, kUsage}; }
 
+// `path` itself when it exists or is absolute, else the same relative path under `root` if that exists.
+std::string resolve(const std::string& path, const std::string& root) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (root.empty() || fs::path(path).is_absolute() || fs::exists(path, ec)) return path;
+  const fs::path candidate = fs::path(root) / path;
+  return fs::exists(candidate, ec) ? candidate.string() : path;
+}
+
 std::optional<std::string> validate(const PlayerOptions& o) {
   if (o.team.empty() || o.team.size() > 15) return "--team must have 1-15 characters";
   for (char c : o.team)
@@ -67,7 +76,7 @@ std::optional<std::string> validate(const PlayerOptions& o) {
 
 }  // namespace
 
-OptionsResult parsePlayerOptions(const std::vector<std::string>& args) {
+OptionsResult parsePlayerOptions(const std::vector<std::string>& args, const std::string& project_root) {
   PlayerOptions o;
   po::options_description d = describe(o);
   po::variables_map vm;
@@ -80,7 +89,7 @@ OptionsResult parsePlayerOptions(const std::vector<std::string>& args) {
     }
     // The conf file named on the command line (or the default) fills what the command line left open.
     const bool conf_explicit = vm.count("conf") > 0;
-    const std::string conf = conf_explicit ? vm["conf"].as<std::string>() : o.conf;
+    const std::string conf = resolve(conf_explicit ? vm["conf"].as<std::string>() : o.conf, project_root);
     if (std::ifstream in(conf); in) {
       po::store(po::parse_config_file(in, d, false), vm);
     } else if (conf_explicit) {
@@ -91,6 +100,8 @@ OptionsResult parsePlayerOptions(const std::vector<std::string>& args) {
     return fail(e.what());
   }
   if (vm.count("seed")) o.seed = vm["seed"].as<std::uint64_t>();
+  o.formations = resolve(o.formations, project_root);
+  o.learning_conf = resolve(o.learning_conf, project_root);
 
   try {
     if (std::filesystem::exists(o.learning_conf)) o.learning = learning::loadLearningConf(o.learning_conf);
@@ -106,10 +117,10 @@ OptionsResult parsePlayerOptions(const std::vector<std::string>& args) {
   return o;
 }
 
-OptionsResult parsePlayerOptions(int argc, const char* const* argv) {
+OptionsResult parsePlayerOptions(int argc, const char* const* argv, const std::string& project_root) {
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
-  return parsePlayerOptions(args);
+  return parsePlayerOptions(args, project_root);
 }
 
 }  // namespace pg

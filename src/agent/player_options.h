@@ -48,8 +48,11 @@ struct HelpRequested {
 using OptionsResult = std::variant<PlayerOptions, OptionsError, HelpRequested>;
 
 // Parses argv (argv[0] is the program name). Reads the conf file named by --conf (a missing default
-// conf file is not an error, a missing explicit one is) and the learning conf.
-OptionsResult parsePlayerOptions(int argc, const char* const* argv);
-OptionsResult parsePlayerOptions(const std::vector<std::string>& args);
+// conf file is not an error, a missing explicit one is) and the learning conf. A relative conf,
+// formations or learning-conf path that does not exist in the current folder is looked up under
+// `project_root` (main passes the folder two levels above build/bin/player), so the player also
+// runs when started from elsewhere.
+OptionsResult parsePlayerOptions(int argc, const char* const* argv, const std::string& project_root = {});
+OptionsResult parsePlayerOptions(const std::vector<std::string>& args, const std::string& project_root = {});
 
 }  // namespace pg

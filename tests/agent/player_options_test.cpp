@@ -114,3 +114,28 @@ TEST(PlayerOptions, HelpIsNotAnError) {
 
 }  // namespace
 }  // namespace pg
+
+namespace pg {
+namespace {
+
+TEST(PlayerOptions, RelativeConfPathsFallBackToTheProjectRoot) {
+  const std::string root = PASSGRAD_SOURCE_DIR;
+  // Run from a folder without conf/ (restored at the end).
+  struct InTempDir {
+    std::filesystem::path old = std::filesystem::current_path();
+    InTempDir() { std::filesystem::current_path(std::filesystem::temp_directory_path()); }
+    ~InTempDir() { std::filesystem::current_path(old); }
+  } in_temp;
+  ASSERT_FALSE(std::filesystem::exists("conf/player.conf"));
+  const auto r = parsePlayerOptions(std::vector<std::string>{"--conf", "conf/player.conf"}, root);
+  ASSERT_TRUE(std::holds_alternative<PlayerOptions>(r)) << std::get<OptionsError>(r).message;
+  const auto& o = std::get<PlayerOptions>(r);
+  EXPECT_EQ(o.formations, root + "/conf/formations.conf");
+  EXPECT_EQ(o.learning_conf, root + "/conf/learning.conf");
+  // Without a root, an explicit relative conf that is not there is an error.
+  EXPECT_TRUE(std::holds_alternative<OptionsError>(
+      parsePlayerOptions(std::vector<std::string>{"--conf", "conf/player.conf"}, "/nonexistent")));
+}
+
+}  // namespace
+}  // namespace pg
