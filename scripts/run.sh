@@ -3,7 +3,7 @@
 # 50 learning games, 30 evaluation games for each N in 0, 5, 10, 30, 50, then Table 1, Fig. 2, Fig. 3.
 # It can be stopped (Ctrl-C) and started again: it continues after the last finished game.
 # Usage: scripts/run.sh [--quick] [--jobs J] [--out DIR] [more `experiment table1` options...]
-#   --quick   a few-minute demo: 2 learning games, 2 evaluation games per N in 0,1,2, 30 s halves
+#   --quick   a few-minute demo: 3 learning games, 2 evaluation games per N in 0,1,3, 60 s halves
 #   --jobs J  evaluation games played at the same time (learning is always one game after another)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -26,7 +26,7 @@ done
 
 if [ "$quick" -eq 1 ]; then
   out=${out:-runs/quick}
-  args=(--games-learn 2 --games-eval 2 --checkpoints 0,1,2 --half-time 30)
+  args=(--games-learn 3 --games-eval 2 --checkpoints 0,1,3 --half-time 60)
 else
   out=${out:-runs/default}
   args=()
