@@ -10,7 +10,15 @@ std::optional<BodyCommand> goalieCatch(const WorldModel& wm) {
   if (!wm.ballCatchable()) return std::nullopt;
   // catch acts when received, on the ball where it is now.
   const ServerParam& sp = wm.serverParam();
-  const double dir = (directionOf(wm.ball().rel_pos) - wm.self().body).degrees();
+  double dir = (directionOf(wm.ball().rel_pos) - wm.self().body).degrees();
+  // The catch area is a rectangle along the catch direction, 1 m wide. A ball just beyond its length
+  // is still inside near a corner: turn the catch direction off the ball by up to asin(0.45 / d).
+  const double d = wm.ball().rel_pos.norm();
+  const double length = wm.self().type.catchableAreaLengthMin(sp);
+  if (d > length) {
+    const double offset = std::asin(std::min(0.45 * sp.catchable_area_w / d, 1.0)) * kDegPerRad;
+    dir += dir > 0.0 ? -offset : offset;  // towards the body direction keeps it inside the +-90 limit
+  }
   return BodyCommand::catchBall(std::clamp(dir, sp.min_catch_angle, sp.max_catch_angle));
 }
 

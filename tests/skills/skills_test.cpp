@@ -187,6 +187,15 @@ TEST(Skills, GoalieCatchesInThePenaltyArea) {
   ASSERT_TRUE(c.has_value());
   EXPECT_EQ(c->kind, BodyCommand::Kind::Catch);
   EXPECT_NEAR(c->dir, 30.0, 2.0);
+  // A ball 1.25 m away (beyond the 1.2 m length) is caught near a corner of the rectangle.
+  Scene corner(PlayMode::PlayOn, true);
+  corner.standAt(Vec2(-48, 0));
+  corner.ball(1.25, 30.0);
+  const auto cc = goalieCatch(corner.done());
+  ASSERT_TRUE(cc.has_value());
+  const double off = (30.0 - cc->dir) * kRadPerDeg;
+  EXPECT_LE(1.25 * std::cos(off), 1.2 + 1e-6);          // within the length
+  EXPECT_LE(std::fabs(1.25 * std::sin(off)), 0.5 + 1e-6);  // and the half width
   // A field player, or the ball outside the area, or not play on: no catch.
   Scene field(PlayMode::PlayOn, false);
   field.standAt(Vec2(-48, 0));
