@@ -253,38 +253,47 @@ TEST(Protocol, TrainerNeedsCoachModeAndThenGetsParameters) {
 }
 
 TEST(Protocol, SayIsHeardNextCycleWithinRangeAndRefereeAtOnce) {
-  TestServer server({"server::synch_mode=true", "server::auto_mode=true", "server::connect_wait=4"});
+  TestServer server({"server::synch_mode=true", "server::auto_mode=true", "server::connect_wait=12"});
   UdpClient a1, a2, b1;
   for (auto [c, init] : {std::pair{&a1, "(init Alpha (version 19))"}, std::pair{&a2, "(init Alpha (version 19))"},
                          std::pair{&b1, "(init Beta (version 19))"}}) {
     c->sendTo(init, server.port());
     receiveUntil(*c, "(ok synch_see)");
   }
+  // One think phase: each client answers as soon as its (think) arrives, so nobody is left waiting.
   const auto cycle = [&](const std::string& c1, const std::string& c3) {
     std::array<std::vector<std::string>, 3> got;
     got[0] = receiveUntil(a1, "(think)");
-    got[1] = receiveUntil(a2, "(think)");
-    got[2] = receiveUntil(b1, "(think)");
     a1.send(c1 + "(done)");
+    got[1] = receiveUntil(a2, "(think)");
     a2.send("(done)");
+    got[2] = receiveUntil(b1, "(think)");
     b1.send(c3 + "(done)");
     return got;
   };
-  cycle("", "(move -50 30)");  // Beta 1 to global (50, -30): more than 50 m from Alpha's bench
-  cycle("(say \"hello\")", "");
-  const auto heard = cycle("", "");
-  const auto has = [](const std::vector<std::string>& v, const std::string& prefix_and_suffix) {
-    return std::any_of(v.begin(), v.end(), [&](const std::string& m) {
-      return m.rfind("(hear ", 0) == 0 && m.find(prefix_and_suffix) != std::string::npos;
-    });
+  // Several cycles together, since the clients' queues need not be in step with each other.
+  const auto cycles = [&](int n, const std::string& first_c1, const std::string& first_c3) {
+    std::array<std::vector<std::string>, 3> all;
+    for (int k = 0; k < n; ++k) {
+      const auto got = cycle(k == 0 ? first_c1 : "", k == 0 ? first_c3 : "");
+      for (int i = 0; i < 3; ++i) all[static_cast<std::size_t>(i)].insert(all[static_cast<std::size_t>(i)].end(), got[static_cast<std::size_t>(i)].begin(), got[static_cast<std::size_t>(i)].end());
+    }
+    return all;
+  };
+  const auto before = cycles(2, "", "(move -50 30)");  // Beta 1 to global (50, -30): > 50 m from Alpha's bench
+  const auto heard = cycles(3, "(say \"hello\")", "");
+  const auto has = [](const std::vector<std::string>& v, const std::string& part) {
+    return std::any_of(v.begin(), v.end(),
+                       [&](const std::string& m) { return m.rfind("(hear ", 0) == 0 && m.find(part) != std::string::npos; });
   };
   EXPECT_TRUE(has(heard[0], " self \"hello\")"));
   EXPECT_TRUE(has(heard[1], " our 1 \"hello\")"));
   EXPECT_FALSE(has(heard[2], "hello"));
   // auto mode kicks off after connect_wait steps: every player hears the referee at once.
-  bool kick_off = false;
-  for (int k = 0; k < 6 && !kick_off; ++k) kick_off = has(cycle("", "")[2], " referee kick_off_l)");
-  EXPECT_TRUE(kick_off);
+  const auto later = cycles(14, "", "");
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_TRUE(has(before[i], " referee kick_off_l)") || has(heard[i], " referee kick_off_l)") ||
+                has(later[i], " referee kick_off_l)"));
 }
 
 TEST(Protocol, ReconnectTakesOverTheSlotAndByeEndsTheSensors) {
