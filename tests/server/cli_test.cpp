@@ -38,6 +38,14 @@ struct Process {
     s << in.rdbuf();
     return s.str();
   }
+  // Waits until the server printed its start line (its signal handlers are installed by then).
+  bool waitUntilStarted() const {
+    for (int i = 0; i < 500; ++i) {
+      if (readOut().find("soccer_server: players on") != std::string::npos) return true;
+      std::this_thread::sleep_for(10ms);
+    }
+    return false;
+  }
   int wait() const {
     int status = 0;
     for (int i = 0; i < 1000; ++i) {
@@ -137,7 +145,8 @@ TEST_F(CliTest, SigintEndsTheGameAndWritesTheLogs) {
   const Process p = spawn({"server::port=0", "server::coach_port=0", "server::olcoach_port=0",
                            "server::synch_mode=true", "server::game_log_dated=false", "server::text_log_dated=false"},
                           dir_);
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(p.waitUntilStarted());
+  std::this_thread::sleep_for(100ms);
   ::kill(p.pid, SIGINT);
   EXPECT_EQ(p.wait(), 0);
   EXPECT_NE(p.readOut().find("RESULT null 0 0 null"), std::string::npos) << p.readOut() << p.readErr();
@@ -150,7 +159,8 @@ TEST_F(CliTest, SigtermEndsARealTimeServer) {
   const Process p = spawn({"server::port=0", "server::coach_port=0", "server::olcoach_port=0",
                            "server::game_logging=false", "server::text_logging=false"},
                           dir_);
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(p.waitUntilStarted());
+  std::this_thread::sleep_for(100ms);
   ::kill(p.pid, SIGTERM);
   EXPECT_EQ(p.wait(), 0);
   EXPECT_NE(p.readOut().find("RESULT "), std::string::npos);

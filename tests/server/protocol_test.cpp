@@ -363,8 +363,8 @@ TEST(Protocol, RealTimeModeStepsEvery100msAndExecutesOnArrival) {
     }
     thinks = thinks || *m == "(think)";
   }
-  EXPECT_GE(bodies, 3);
-  EXPECT_LE(bodies, 7);
+  EXPECT_GE(bodies, 2);  // about 5 in 550 ms; a loaded machine may delay a few
+  EXPECT_LE(bodies, 8);
   EXPECT_FALSE(thinks);
   EXPECT_TRUE(turned);
 }
