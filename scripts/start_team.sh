@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Starts one team: the goalkeeper first, then the ten field players, a short pause between them so
-# that the server's uniform numbers (given in connection order) follow the start order. Waits for
+# Starts one team: the goalkeeper first, then the ten field players, each one after the previous has
+# been given its uniform number (the server numbers players in connection order), so the numbers
+# follow the start order. Waits for
 # all players; Ctrl-C (or TERM) stops them all. Each player writes its output to its own file in a
 # log folder whose name is printed at the start.
 #
 # Usage: scripts/start_team.sh -h HOST -p PORT -t TEAM [player options...]
 #   player options are passed to every build/bin/player unchanged (e.g. --policy greedy --seed 5).
-# Environment: PLAYER_BIN (default build/bin/player), LOG_ROOT (default logs/), START_GAP (0.2 s).
+# Environment: PLAYER_BIN (default build/bin/player), LOG_ROOT (default logs/), START_GAP (extra pause between players, 0.05 s).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 usage="usage: scripts/start_team.sh -h HOST -p PORT -t TEAM [player options...]"
@@ -29,7 +30,7 @@ if [ ! -x "$player_bin" ]; then
   echo "start_team: no player program at $player_bin (build it first)" >&2
   exit 1
 fi
-gap=${START_GAP:-0.2}
+gap=${START_GAP:-0.05}
 log_dir=${LOG_ROOT:-$root/logs}/team-$team-$(date +%Y%m%d-%H%M%S)-$$
 mkdir -p "$log_dir" || { echo "start_team: cannot create $log_dir" >&2; exit 1; }
 echo "start_team: team $team on $host:$port, player logs in $log_dir"
@@ -48,9 +49,15 @@ trap stop_all INT TERM
 for unum in $(seq 1 11); do
   goalie=()
   [ "$unum" -eq 1 ] && goalie=(--goalie)
-  "$player_bin" --host "$host" --port "$port" --team "$team" "${goalie[@]}" "$@" \
-      > "$log_dir/player-$(printf %02d "$unum").log" 2>&1 &
+  log="$log_dir/player-$(printf %02d "$unum").log"
+  "$player_bin" --host "$host" --port "$port" --team "$team" "${goalie[@]}" "$@" > "$log" 2>&1 &
   pids+=($!)
+  # The next player starts once this one has its number (it prints "connected as"), or after 3 s.
+  for _ in $(seq 60); do
+    grep -q "connected as" "$log" 2>/dev/null && break
+    kill -0 "${pids[-1]}" 2>/dev/null || break
+    sleep 0.05
+  done
   sleep "$gap"
 done
 

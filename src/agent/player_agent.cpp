@@ -62,8 +62,9 @@ int PlayerAgent::run() {
       if (timing_.onSeeDeadline()) act(false);
     }
   }
-  finishGame();
+  // Leave first, so that a synch-mode server does not wait for us while the learner saves.
   connection_.send("(bye)");
+  finishGame();
   return 0;
 }
 
@@ -93,6 +94,8 @@ bool PlayerAgent::connect() {
 void PlayerAgent::setUpAfterInit() {
   // A team started with one --seed still gets a different random stream per player.
   rng_.seed(seed_ + 7919u * static_cast<std::uint64_t>(wm_.unum()));
+  // One line on stderr: start_team.sh waits for it before starting the next player.
+  std::cerr << "player: connected as " << sideChar(wm_.side()) << " " << wm_.unum() << std::endl;
   log_.open(options_.team, wm_.unum());
   log(LogLevel::Info, "connected as " + std::string(1, sideChar(wm_.side())) + " " + std::to_string(wm_.unum()) +
                           " (server port " + std::to_string(connection_.peerPort()) + ")");

@@ -6,6 +6,10 @@ if(TARGET agent_core AND TARGET learning)
   target_compile_definitions(agent_test PRIVATE PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# scripts/start_team.sh with a stand-in player program.
+passgrad_add_test(start_team_test SOURCES start_team_test.cpp)
+target_compile_definitions(start_team_test PRIVATE PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The UDP client against a scripted loopback server.
 if(TARGET agent)
   passgrad_add_test(agent_connection_test SOURCES server_connection_test.cpp LIBS agent)
