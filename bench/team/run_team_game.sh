@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# Team benchmark: one full game of the team against itself on the project's soccer_server in synch
+# mode (auto_mode, no extra time, no penalties), 2 x scripts/start_team.sh = 22 build/bin/player.
+# Prints the wall time, the simulated cycles per wall second and the score.
+#
+# Usage: bench/team/run_team_game.sh [--build DIR] [--half-time SECONDS] [--seed N] [--keep]
+#                                    [player options...]   (e.g. --policy random; default: learn)
+#   --build      build folder holding bin/soccer_server and bin/player (default: build)
+#   --half-time  server::half_time in seconds (default 300 = 3000 cycles, a full 6000-cycle game)
+#   --keep       keep the temporary folder (server output, .rcg, player logs, weights)
+# The midfielders' weights go into the temporary folder, never into the project's weights/.
+set -uo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=$root/build
+half_time=300
+seed=1
+keep=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) build=${2:?--build needs a folder}; shift 2 ;;
+    --half-time) half_time=${2:?--half-time needs seconds}; shift 2 ;;
+    --seed) seed=${2:?--seed needs a number}; shift 2 ;;
+    --keep) keep=1; shift ;;
+    --help) sed -n 2,12p "$0"; exit 0 ;;
+    *) break ;;
+  esac
+done
+case "$build" in /*) ;; *) build=$root/$build ;; esac
+for b in soccer_server player; do
+  [ -x "$build/bin/$b" ] || { echo "run_team_game: $build/bin/$b is not built" >&2; exit 1; }
+done
+
+work=$(mktemp -d /tmp/passgrad-team-bench-XXXXXX)
+server_pid=
+cleanup() {
+  [ -n "$server_pid" ] && kill "$server_pid" 2>/dev/null
+  [ -n "${left_pid:-}" ] && kill "$left_pid" 2>/dev/null
+  [ -n "${right_pid:-}" ] && kill "$right_pid" 2>/dev/null
+  wait 2>/dev/null
+  if [ "$keep" -eq 1 ]; then echo "run_team_game: kept $work"; else rm -rf "$work"; fi
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+
+start=$(date +%s.%N)
+"$build/bin/soccer_server" server::port=0 server::coach_port=0 server::olcoach_port=0 \
+  server::synch_mode=true server::auto_mode=true server::nr_extra_halfs=0 server::penalty_shoot_outs=false \
+  server::half_time="$half_time" server::game_logging=true server::game_log_dir="$work" \
+  server::text_logging=false --seed "$seed" > "$work/server.out" 2> "$work/server.err" &
+server_pid=$!
+
+# The server picks free ports and names them: "soccer_server: players on 127.0.0.1:PORT, ...".
+port=
+for _ in $(seq 1 100); do
+  port=$(sed -n 's/.*players on [^:]*:\([0-9]*\),.*/\1/p' "$work/server.out" | head -n 1)
+  [ -n "$port" ] && break
+  sleep 0.05
+done
+[ -n "$port" ] || { echo "run_team_game: the server did not start:" >&2; cat "$work/server.err" >&2; exit 1; }
+
+export PLAYER_BIN=$build/bin/player LOG_ROOT=$work/logs
+"$root/scripts/start_team.sh" -h 127.0.0.1 -p "$port" -t Left --seed "$seed" --weights "$work/weights-left" "$@" \
+  > "$work/left.out" 2>&1 &
+left_pid=$!
+sleep 3  # the left team takes the left side: it connects completely first
+"$root/scripts/start_team.sh" -h 127.0.0.1 -p "$port" -t Right --seed "$((seed + 1))" --weights "$work/weights-right" "$@" \
+  > "$work/right.out" 2>&1 &
+right_pid=$!
+
+wait "$server_pid"
+status=$?
+server_pid=
+end=$(date +%s.%N)
+wait "$left_pid" "$right_pid" 2>/dev/null
+left_pid= right_pid=
+
+result=$(grep '^RESULT ' "$work/server.out" | tail -n 1)
+rcg=$(ls "$work"/*.rcg 2>/dev/null | grep -v incomplete | head -n 1)
+cycles=0
+[ -n "$rcg" ] && cycles=$(grep -o '^(show [0-9]*' "$rcg" | tail -n 1 | cut -d' ' -f2)
+missed=$(grep -c 'missed a cycle' "$work/server.err")
+awk -v s="$start" -v e="$end" -v c="$cycles" -v r="$result" -v m="$missed" -v st="$status" 'BEGIN {
+  w = e - s
+  printf "wall_seconds %.1f\ncycles %d\ncycles_per_second %.1f\nmissed_cycles %d\nserver_exit %d\n", w, c, (w > 0 ? c / w : 0), m, st
+  n = split(r, f, " ")
+  if (n == 5) printf "score %s %s - %s %s\n", f[2], f[3], f[4], f[5]; else print "score unknown (no RESULT line)"
+}'
+[ "$status" -eq 0 ] && [ -n "$result" ]
