@@ -187,6 +187,9 @@ TEST(LearningSeries, ResumesAfterAFailedGameWithoutLosingOrDoubling) {
   std::ostringstream again;
   EXPECT_EQ(runLearning(config, ports, again).size(), 3u);
   EXPECT_EQ(again.str().find("game "), std::string::npos) << again.str();
+  // Resuming with another seed would mix two experiments: refused.
+  config.seed = 9;
+  EXPECT_THROW(runLearning(config, ports, again), std::runtime_error);
 }
 
 TEST(EvaluationSeries, ParallelGamesAlternateSidesAndResume) {

@@ -44,6 +44,11 @@ TeamSetup prepareEvaluatedTeam(const EvaluationConfig& config) {
 
 std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAllocator& ports, std::ostream& log) {
   fs::create_directories(config.out);
+  std::ostringstream settings;
+  settings << "weights " << (config.weights ? config.weights->string() : std::string("none")) << "\nseed "
+           << config.seed << "\ntemperature " << config.temperature.value_or(0.0) << "\nhalf_time "
+           << config.game.half_time.value_or(0.0) << "\n";
+  checkSettingsFile(config.out / "eval_settings.txt", settings.str());
   ResultsWriter writer(evaluationResults(config.out), evaluationCsvHeader());
   if (writer.existing().dropped_partial_row)
     log << "evaluate: ignoring a torn last row of " << evaluationResults(config.out) << "\n";

@@ -76,6 +76,10 @@ std::vector<GameRecord> runLearning(const LearningConfig& config, PortAllocator&
   const LearningLayout layout(config.out);
   fs::create_directories(layout.weights());
   fs::create_directories(layout.episodes());
+  std::ostringstream settings;
+  settings << "seed " << config.seed << "\ntemperature " << config.temperature << "\nlearning_rate "
+           << config.learning_rate << "\nhalf_time " << config.game.half_time.value_or(0.0) << "\n";
+  checkSettingsFile(config.out / "learn_settings.txt", settings.str());
   ResultsWriter writer(layout.results(), learningCsvHeader());
   std::vector<GameRecord> records = writer.existing().records;
   if (writer.existing().dropped_partial_row) log << "learn: ignoring a torn last row of " << layout.results() << "\n";

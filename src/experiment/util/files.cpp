@@ -54,6 +54,17 @@ void replaceWithCopy(const fs::path& source, const fs::path& target) {
   fs::rename(temporary, target);
 }
 
+void checkSettingsFile(const fs::path& file, const std::string& settings) {
+  if (!fs::exists(file)) {
+    writeFileAtomically(file, settings);
+    return;
+  }
+  const std::string before = readTextFile(file);
+  if (before != settings)
+    throw std::runtime_error(file.parent_path().string() + " was started with other settings:\n" + before +
+                             "now:\n" + settings + "Rerun with the same options, or use another --out folder.");
+}
+
 fs::path findInPath(const std::string& name) {
   const char* path = std::getenv("PATH");
   std::string_view rest = path ? path : "/usr/bin:/bin";

@@ -16,6 +16,11 @@ void writeFileAtomically(const std::filesystem::path& file, const std::string& t
 // `source` gives an empty `target`.
 void replaceWithCopy(const std::filesystem::path& source, const std::filesystem::path& target);
 
+// A series folder remembers the settings it was started with (`file`, one "name value" per line):
+// the first call writes them, later calls throw std::runtime_error when `settings` differ, so that
+// resuming with other options cannot mix two experiments in one folder.
+void checkSettingsFile(const std::filesystem::path& file, const std::string& settings);
+
 // The first executable `name` in $PATH; empty when there is none.
 std::filesystem::path findInPath(const std::string& name);
 
