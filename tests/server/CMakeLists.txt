@@ -7,7 +7,7 @@ passgrad_add_test(server_log_test
   LIBS server_log)
 
 passgrad_add_test(server_sensors_test
-  SOURCES message_buffer_test.cpp see_samples_test.cpp
+  SOURCES message_buffer_test.cpp see_samples_test.cpp visual_sensor_test.cpp
   LIBS server_sensors)
 
 if(TARGET server_app)
