@@ -66,9 +66,8 @@ TEST(RcgWriter, HeaderMatchesTheRealServerLayout) {
 
 TEST(RcgWriter, WritesAGameAndRenamesItWithTheScore) {
   const auto dir = std::filesystem::temp_directory_path() / ("pg_rcg_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
   ServerParam sp;
-  sp.game_log_dir = dir.string();
+  sp.game_log_dir = dir.string();  // does not exist yet: the writer creates it
   sp.game_log_dated = false;
   PlayerParam pp;
   const std::vector<PlayerType> types(18, PlayerType::fromServerParam(sp));

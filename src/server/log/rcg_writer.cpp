@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include "common/params/param_io.h"
 #include "server/log/show_frame.h"
@@ -35,6 +36,8 @@ RcgWriter::~RcgWriter() {
 
 std::optional<std::string> RcgWriter::open(const PlayerParam& pp, const std::vector<PlayerType>& types) {
   const std::string path = naming_.runningPath();
+  std::error_code ec;
+  std::filesystem::create_directories(withSlash(naming_.dir), ec);  // a missing log folder is made
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) return "cannot open game log '" + path + "': " + std::strerror(errno);
   const int version = sp_.game_log_version == 5 ? 5 : 6;

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 namespace pg::server {
 
@@ -20,6 +21,8 @@ RclWriter::~RclWriter() {
 
 std::optional<std::string> RclWriter::open() {
   const std::string path = naming_.runningPath();
+  std::error_code ec;
+  std::filesystem::create_directories(withSlash(naming_.dir), ec);  // a missing log folder is made
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) return "cannot open text log '" + path + "': " + std::strerror(errno);
   return std::nullopt;
