@@ -26,7 +26,8 @@ void DebugLog::write(LogLevel level, int cycle, std::string_view text) {
   if (!enabled(level)) return;
   static constexpr const char* names[] = {"OFF", "ERROR", "INFO", "DEBUG", "TRACE"};
   file_ << cycle << ' ' << names[static_cast<int>(level)] << ' ' << text << '\n';
-  if (level == LogLevel::Error) file_.flush();
+  // Errors and the rare info lines reach the disk at once, even if the process is killed later.
+  if (level <= LogLevel::Info) file_.flush();
 }
 
 }  // namespace pg

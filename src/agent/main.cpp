@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
     std::cerr << "player: " << error->message << "\n" << error->usage << "\n";
     return 2;
   }
-  const pg::PlayerOptions& options = std::get<pg::PlayerOptions>(parsed);
+  pg::PlayerOptions options = std::get<pg::PlayerOptions>(parsed);
+  options.handle_stop_signals = true;
 
   auto formations = pg::loadFormations(options.formations);
   if (const auto* error = std::get_if<pg::FormationLoadError>(&formations)) {

@@ -29,7 +29,7 @@ PlayerAgent::PlayerAgent(PlayerOptions options, FormationSet formations, std::ui
       formations_(std::move(formations)),
       seed_(seed),
       rng_(seed),
-      connection_(options_.host, options_.port),
+      connection_(options_.host, options_.port, options_.handle_stop_signals),
       wm_(options_.team),
       log_(options_.log_dir, parseLogLevel(options_.log_level).value_or(LogLevel::Off)),
       passes_(std::make_unique<UniformPassSelector>()) {
@@ -48,6 +48,10 @@ int PlayerAgent::run() {
   while (!game_over_) {
     const auto datagram = connection_.receive(nextTimeout());
     const auto now = Clock::now();
+    if (connection_.stopRequested()) {
+      log(LogLevel::Info, "stop signal, exiting");
+      break;
+    }
     if (datagram) {
       last_receive_ = now;
       handle(parser_.parse(*datagram));

@@ -1,6 +1,7 @@
 #include "agent/server_connection.h"
 
 #include <boost/asio/ip/address.hpp>
+#include <csignal>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,7 +13,8 @@ namespace {
 constexpr std::size_t kMaxDatagram = 8192;  // the server's MaxMesg
 }
 
-ServerConnection::ServerConnection(const std::string& host, int port) : socket_(io_) {
+ServerConnection::ServerConnection(const std::string& host, int port, bool handle_stop_signals)
+    : socket_(io_), signals_(io_) {
   boost::system::error_code ec;
   udp::resolver resolver(io_);
   const auto results = resolver.resolve(udp::v4(), host, std::to_string(port), ec);
@@ -23,6 +25,15 @@ ServerConnection::ServerConnection(const std::string& host, int port) : socket_(
   socket_.bind(udp::endpoint(udp::v4(), 0), ec);
   if (ec) throw std::runtime_error("cannot bind UDP socket: " + ec.message());
   buffer_.resize(kMaxDatagram + 1);
+  if (handle_stop_signals) {
+    signals_.add(SIGINT);
+    signals_.add(SIGTERM);
+    signals_.async_wait([this](const boost::system::error_code& error, int) {
+      if (error) return;
+      stop_requested_ = true;
+      socket_.cancel();  // ends the receive that is waiting
+    });
+  }
 }
 
 bool ServerConnection::send(std::string_view message) {
@@ -37,6 +48,7 @@ void ServerConnection::resetPeer() { peer_known_ = false; }
 
 std::optional<std::string> ServerConnection::receive(std::chrono::milliseconds timeout) {
   std::optional<std::string> result;
+  if (stop_requested_) return result;
   udp::endpoint sender;
   bool done = false;
   socket_.async_receive_from(asio::buffer(buffer_.data(), kMaxDatagram), sender,
@@ -48,12 +60,15 @@ std::optional<std::string> ServerConnection::receive(std::chrono::milliseconds t
                                result.emplace(buffer_.data(), len);
                              });
   io_.restart();
-  io_.run_for(timeout);
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  // run_one_until rather than run_for: the pending signal wait would keep run_for busy until the end.
+  while (!done && !stop_requested_ && io_.run_one_until(until) > 0) {
+  }
   if (!done) {
-    // Timed out: cancel the read and let its handler run so the next call starts clean.
+    // Timed out or stopped: cancel the read and let its handler run so the next call starts clean.
     socket_.cancel();
-    io_.restart();
-    io_.run();
+    while (!done && io_.run_one() > 0) {
+    }
   }
   // Any first answer fixes the peer: a server on a multi-homed host may answer from another address.
   if (result && !peer_known_) {

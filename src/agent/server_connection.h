@@ -4,6 +4,7 @@
 // we send ends in one NUL byte, as the protocol asks.
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
+#include <boost/asio/signal_set.hpp>
 #include <chrono>
 #include <optional>
 #include <string>
@@ -14,7 +15,9 @@ namespace pg {
 class ServerConnection {
  public:
   // Resolves host:port; throws std::runtime_error with a clear message when that fails.
-  ServerConnection(const std::string& host, int port);
+  // With `handle_stop_signals`, SIGINT and SIGTERM end a waiting receive() and set stopRequested(),
+  // so the player can say bye and save before it exits (handled inside the receive loop, no thread).
+  ServerConnection(const std::string& host, int port, bool handle_stop_signals = false);
 
   // Sends to the server's per-client port once known, to the well-known port before.
   bool send(std::string_view message);
@@ -25,6 +28,7 @@ class ServerConnection {
   // datagram from the server fixes the per-client port.
   std::optional<std::string> receive(std::chrono::milliseconds timeout);
 
+  bool stopRequested() const { return stop_requested_; }
   bool peerKnown() const { return peer_known_; }
   unsigned short peerPort() const { return peer_.port(); }
   unsigned short localPort() const;
@@ -32,6 +36,8 @@ class ServerConnection {
  private:
   boost::asio::io_context io_;
   boost::asio::ip::udp::socket socket_;
+  boost::asio::signal_set signals_;
+  bool stop_requested_ = false;
   boost::asio::ip::udp::endpoint init_endpoint_;
   boost::asio::ip::udp::endpoint peer_;
   bool peer_known_ = false;

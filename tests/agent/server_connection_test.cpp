@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <boost/asio.hpp>
+#include <csignal>
 #include <thread>
+#include <unistd.h>
 
 #include "agent/server_connection.h"
 
@@ -74,6 +76,21 @@ TEST(ServerConnection, ReceiveTimesOutWithoutBusyWaiting) {
   const auto reply = client.receive(1000ms);
   ASSERT_TRUE(reply.has_value());
   EXPECT_EQ(*reply, "(init r 2 before_kick_off)");
+}
+
+TEST(ServerConnection, StopSignalEndsAWaitingReceive) {
+  ScriptedServer server;
+  ServerConnection client("127.0.0.1", server.well_known.local_endpoint().port(), true);
+  std::thread killer([] {
+    std::this_thread::sleep_for(100ms);
+    ::kill(::getpid(), SIGTERM);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(client.receive(5000ms).has_value());
+  killer.join();
+  EXPECT_TRUE(client.stopRequested());
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 3000ms);
+  EXPECT_FALSE(client.receive(1000ms).has_value());  // returns at once once stopped
 }
 
 TEST(ServerConnection, UnknownHostIsAClearError) {
