@@ -77,11 +77,12 @@ bool PlayerAgent::connect() {
                                                         : initMessage(options_.team, options_.version, options_.goalie);
   const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(
       std::chrono::duration<double>(options_.init_timeout_s));
-  for (int attempt = 0; attempt < options_.init_attempts && !initialised_ && !init_error_; ++attempt) {
+  for (int attempt = 0; attempt < options_.init_attempts && !initialised_ && !init_error_ && !connection_.stopRequested();
+       ++attempt) {
     connection_.resetPeer();
     connection_.send(hello);
     const auto until = Clock::now() + wait;
-    while (!initialised_ && !init_error_ && Clock::now() < until) {
+    while (!initialised_ && !init_error_ && !connection_.stopRequested() && Clock::now() < until) {
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
       if (auto datagram = connection_.receive(std::max(left, std::chrono::milliseconds(1))))
         handle(parser_.parse(*datagram));
