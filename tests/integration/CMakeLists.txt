@@ -12,6 +12,7 @@ if(TARGET agent AND TARGET skills AND TARGET worldmodel AND TARGET soccer_server
     SOURCES live_support.cpp live_scenario.cpp live_localisation_test.cpp live_ball_test.cpp live_realtime_test.cpp
     LIBS worldmodel server_net common
     LABELS live)
+  target_compile_definitions(live_integration_test PRIVATE PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(live_integration_test scenario_player soccer_server)
   if(TARGET player)
     add_dependencies(live_integration_test player)

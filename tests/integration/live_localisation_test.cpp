@@ -21,6 +21,11 @@ struct Errors {
 // `use` picks the cycles that count (e.g. only while running).
 Errors errorsOf(const ScenarioResult& r, const std::function<bool(const TruthPlayer&)>& use = {}) {
   Errors e;
+  const auto justMoved = [&](int cycle) {
+    for (int t : r.ball_moved_at)
+      if (cycle >= t && cycle < t + kWarmUp) return true;
+    return false;
+  };
   for (const EstimateRow& row : r.rows) {
     if (row.cycle < r.start_time + kWarmUp || row.mode != "play_on") continue;
     const TruthFrame* f = r.frameAt(row.cycle);
@@ -30,7 +35,7 @@ Errors errorsOf(const ScenarioResult& r, const std::function<bool(const TruthPla
     e.position.push_back((row.self - toOwnFrame(me->pos, r.side)).norm());
     const double own_body = r.side == Side::Left ? me->body : me->body + 180.0;
     e.body.push_back(std::abs(normalizeDeg(row.body - own_body)));
-    if (row.ball_conf > 0.0) e.ball.push_back((row.ball - toOwnFrame(f->ball_pos, r.side)).norm());
+    if (row.ball_conf > 0.0 && !justMoved(row.cycle)) e.ball.push_back((row.ball - toOwnFrame(f->ball_pos, r.side)).norm());
   }
   return e;
 }
@@ -78,8 +83,9 @@ TEST(LiveLocalisation, RunningBetweenTwoPointsUnder0p5Metres) {
   spec.cycles = 80;
   const ScenarioResult r = runScenario(spec);
   ASSERT_TRUE(r.completed) << r.diagnostics;
-  const Errors e = errorsOf(r, [](const TruthPlayer& p) { return p.vel.norm() > 0.4; });
-  report("running (speed > 0.4 m/cycle)", e);
+  // see_global shows the velocity after the step's decay (player_decay 0.4): 0.2 = moving 0.5 m/cycle.
+  const Errors e = errorsOf(r, [](const TruthPlayer& p) { return p.vel.norm() > 0.2; });
+  report("running (moving > 0.5 m/cycle)", e);
   ASSERT_GE(e.rows, 30) << "the player hardly ran\n" << r.diagnostics;
   EXPECT_LT(median(e.position), 0.5);
 }
@@ -87,8 +93,14 @@ TEST(LiveLocalisation, RunningBetweenTwoPointsUnder0p5Metres) {
 TEST(LiveBallEstimate, BallAt20MetresUnder1Metre) {
   ScenarioSpec spec;
   spec.scenario = "watch";
-  spec.placement = {Vec2(-20.0, 0.0), 0.0, Vec2(0.0, 0.0), Vec2::Zero()};
-  spec.cycles = 40;
+  // The distance quantisation gives a fixed bias at any one distance, so the ball goes to five spots
+  // 18 to 22 m away in turn (10 cycles each, the first cycles after each move not counted).
+  const Vec2 self(-20.0, 0.0);
+  const auto spot = [&](double dist, double dir_deg) { return Vec2(self + dist * polar(1.0, AngleDeg(dir_deg))); };
+  spec.placement = {self, 0.0, spot(18.0, -20.0), Vec2::Zero()};
+  spec.later_balls = {spot(19.0, -10.0), spot(20.0, 0.0), spot(21.0, 10.0), spot(22.0, 20.0)};
+  spec.ball_period = 10;
+  spec.cycles = 50;
   const ScenarioResult r = runScenario(spec);
   ASSERT_TRUE(r.completed) << r.diagnostics;
   const Errors e = errorsOf(r);

@@ -19,14 +19,21 @@ int bodyCommandsIn(const std::string& text) {
   return n;
 }
 
-// Body commands the server received from `who` ("Live_1"), by the cycle they arrived in.
-std::map<int, int> bodyCommandsByCycle(const std::vector<std::string>& rcl, const std::string& who) {
-  std::map<int, int> count;
+struct Arrivals {
+  int datagrams = 0;
+  int body_commands = 0;
+};
+
+// What the server received from `who` ("Live_1"), by the cycle it arrived in.
+std::map<int, Arrivals> arrivalsByCycle(const std::vector<std::string>& rcl, const std::string& who) {
+  std::map<int, Arrivals> count;
   const std::string tag = "Recv " + who + ": ";
   for (const std::string& line : rcl) {
     const auto at = line.find(tag);
     if (at == std::string::npos) continue;
-    count[std::atoi(line.c_str())] += bodyCommandsIn(line.substr(at + tag.size()));
+    Arrivals& a = count[std::atoi(line.c_str())];
+    ++a.datagrams;
+    a.body_commands += bodyCommandsIn(line.substr(at + tag.size()));
   }
   return count;
 }
@@ -48,7 +55,7 @@ TEST(LiveRealTime, OneBodyCommandPerCycleAndLocalises) {
     if (decided.count(row.cycle)) ++doubled_decisions;
     decided[row.cycle] = &row;
   }
-  const auto arrived = bodyCommandsByCycle(r.rcl_lines, "Live_1");
+  const auto arrived = arrivalsByCycle(r.rcl_lines, "Live_1");
   int missing_decisions = 0, late_or_lost = 0, doubled_on_server = 0, counter_mismatch = 0, commands = 0;
   std::vector<double> position_errors;
   for (int t = first; t <= last; ++t) {
@@ -60,7 +67,7 @@ TEST(LiveRealTime, OneBodyCommandPerCycleAndLocalises) {
     const bool sent = d->second->body_cmd != "-";
     commands += sent ? 1 : 0;
     const auto a = arrived.find(t);
-    const int received = a == arrived.end() ? 0 : a->second;
+    const int received = a == arrived.end() ? 0 : a->second.body_commands;
     if (sent && received == 0) ++late_or_lost;
     if (received > 1) ++doubled_on_server;
     // The counters of the next sense_body tell how many body commands the step executed.
@@ -80,6 +87,37 @@ TEST(LiveRealTime, OneBodyCommandPerCycleAndLocalises) {
   EXPECT_EQ(doubled_on_server, 0);
   EXPECT_EQ(counter_mismatch, 0);
   EXPECT_LT(median(position_errors), 0.5);
+}
+
+// The real program (build/bin/player, its own decisions): one datagram per cycle, never two body
+// commands in one cycle, none arriving late into the next cycle.
+TEST(LiveRealTime, RealPlayerSendsOneDatagramPerCycle) {
+  ScenarioSpec spec;
+  spec.real_player = true;
+  spec.synch = false;
+  spec.placement = {Vec2(-30.0, 5.0), 0.0, Vec2(-22.0, 0.0), Vec2(0.3, 0.0)};
+  spec.cycles = 50;
+  const ScenarioResult r = runScenario(spec);
+  ASSERT_TRUE(r.completed) << r.diagnostics;
+  const int first = r.start_time + 2, last = r.start_time + spec.cycles - 3;
+  const auto arrived = arrivalsByCycle(r.rcl_lines, "Live_1");
+  int silent = 0, doubled = 0, double_body = 0, body = 0;
+  for (int t = first; t <= last; ++t) {
+    const auto a = arrived.find(t);
+    const Arrivals got = a == arrived.end() ? Arrivals{} : a->second;
+    silent += got.datagrams == 0 ? 1 : 0;
+    doubled += got.datagrams > 1 ? 1 : 0;
+    double_body += got.body_commands > 1 ? 1 : 0;
+    body += got.body_commands;
+  }
+  std::cout << "[live] real player, real time, cycles " << first << ".." << last << ": " << body
+            << " body commands, " << silent << " cycles without a datagram, " << doubled
+            << " cycles with two or more datagrams, " << double_body << " cycles with two body commands"
+            << std::endl;
+  ASSERT_GT(body, 0) << r.diagnostics;
+  EXPECT_EQ(silent, 0);
+  EXPECT_EQ(doubled, 0);
+  EXPECT_EQ(double_body, 0);
 }
 
 }  // namespace

@@ -57,7 +57,19 @@ ScenarioResult runScenario(const ScenarioSpec& spec) {
   Trainer trainer(server.trainerPort());
   const auto csv = dir.path() / "live.csv";
   std::unique_ptr<ChildProcess> other, player;
-  const auto startOurs = [&] { player = startScenarioPlayer(server, dir.path(), "Live", spec.scenario, csv, spec.args); };
+  const auto startOurs = [&] {
+    if (!spec.real_player) {
+      player = startScenarioPlayer(server, dir.path(), "Live", spec.scenario, csv, spec.args);
+      return;
+    }
+    // The real player reads conf/ relative to the project root; random passes write no weights.
+    std::vector<std::string> argv = {binary("player"), "--host", "127.0.0.1", "--port",
+                                     std::to_string(server.playerPort()), "--team", "Live", "--policy", "random",
+                                     "--seed", "7", "--log-dir", dir.path().string()};
+    argv.insert(argv.end(), spec.args.begin(), spec.args.end());
+    player = std::make_unique<ChildProcess>(argv, dir.path() / "Live-player.err", dir.path() / "Live-player.out",
+                                            std::filesystem::path(PASSGRAD_SOURCE_DIR));
+  };
   if (spec.right_side) other = startScenarioPlayer(server, dir.path(), "Other", "stand", dir.path() / "other.csv");
   else startOurs();
 
@@ -71,6 +83,13 @@ ScenarioResult runScenario(const ScenarioSpec& spec) {
       return placementCommands(spec.placement, spec.right_side);
     }
     if (now.time >= placed_at + spec.cycles) stop = true;
+    const int since = now.time - placed_at;
+    const std::size_t k = static_cast<std::size_t>(since / spec.ball_period);
+    if (since > 0 && since % spec.ball_period == 0 && k <= spec.later_balls.size()) {
+      const Vec2& b = spec.later_balls[k - 1];
+      result.ball_moved_at.push_back(now.time + 1);
+      return {"(move (ball) " + number(b.x()) + " " + number(b.y()) + " 0 0 0)"};
+    }
     return {};
   };
   // Generous wall limit: synch cycles take milliseconds, real-time ones 100 ms each.
@@ -93,8 +112,9 @@ ScenarioResult runScenario(const ScenarioSpec& spec) {
     if (const TruthPlayer* me = result.self(result.frames.front())) result.type = trainer.playerType(me->type);
   }
   result.side = spec.right_side ? Side::Right : Side::Left;
+  const std::string player_name = spec.real_player ? std::string("player") : spec.scenario;
   result.diagnostics = "server: " + fileText(dir.path() / "server.err") +
-                       "\nplayer: " + fileText(dir.path() / ("Live-" + spec.scenario + ".err"));
+                       "\nplayer: " + fileText(dir.path() / ("Live-" + player_name + ".err"));
   // The text log is read before the temporary directory goes.
   if (const auto rcl = server.logFile(".rcl")) {
     std::ifstream in(*rcl);

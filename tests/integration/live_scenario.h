@@ -20,12 +20,16 @@ struct Placement {
 
 struct ScenarioSpec {
   std::string scenario;               // scenario_player --scenario
+  bool real_player = false;           // run build/bin/player (its own decisions) instead
   std::vector<std::string> args;      // more scenario_player arguments
   Placement placement;
   int cycles = 60;                    // play_on cycles to record
   bool synch = true;
   bool right_side = false;            // connect a standing "Other" player first, so ours plays right
   std::vector<std::string> server_args;
+  // More ball placements (global, at rest), one every `ball_period` cycles after the start.
+  std::vector<Vec2> later_balls;
+  int ball_period = 10;
 };
 
 struct ScenarioResult {
@@ -35,6 +39,7 @@ struct ScenarioResult {
   std::vector<TruthFrame> frames;     // play_on frames, one per cycle
   std::vector<EstimateRow> rows;      // the player's rows in play_on
   std::vector<std::pair<int, std::string>> referee;
+  std::vector<int> ball_moved_at;     // first cycle after each of the later ball placements
   ServerParam sp;
   PlayerType type;                    // our player's type
   std::vector<std::string> rcl_lines;   // the server's .rcl, line by line

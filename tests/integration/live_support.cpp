@@ -39,7 +39,8 @@ TempDir::~TempDir() {
 // ---------------------------------------------------------------- ChildProcess
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& stderr_file,
-                           const std::optional<std::filesystem::path>& stdout_file) {
+                           const std::optional<std::filesystem::path>& stdout_file,
+                           const std::optional<std::filesystem::path>& working_dir) {
   int pipe_fds[2] = {-1, -1};
   if (!stdout_file && pipe(pipe_fds) != 0) throw std::runtime_error("pipe failed");
   std::vector<char*> args;
@@ -58,6 +59,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::file
       close(pipe_fds[0]);
       close(pipe_fds[1]);
     }
+    if (working_dir && chdir(working_dir->c_str()) != 0) _exit(126);
     execv(args[0], args.data());
     _exit(127);
   }

@@ -37,7 +37,8 @@ class TempDir {
 class ChildProcess {
  public:
   ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& stderr_file,
-               const std::optional<std::filesystem::path>& stdout_file = std::nullopt);
+               const std::optional<std::filesystem::path>& stdout_file = std::nullopt,
+               const std::optional<std::filesystem::path>& working_dir = std::nullopt);
   ~ChildProcess();  // SIGTERM, then SIGKILL after a grace period
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
