@@ -1,7 +1,8 @@
 // A stand-in for the soccer server in the experiment tests: it takes the server's command line, opens
 // the player port, collects the (init TEAM ...) datagrams, writes a game log whose final score follows
 // from player::random_seed, prints the RESULT line and exits. fake::hang=true makes it never end;
-// fake::crash_seed=S makes the game with that seed end without a log or a result (exit code 3).
+// fake::crash_seed=S makes the game with that seed end without a log or a result (exit code 3);
+// fake::crash_once=FILE does that once: when FILE does not exist yet (it creates it).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -58,6 +59,10 @@ int main(int argc, char** argv) {
   std::cout << "fake_server: " << inits << " players" << std::endl;
   while (hang) std::this_thread::sleep_for(std::chrono::seconds(1));
   if (crash) return 3;
+  if (options.count("fake::crash_once") && !std::filesystem::exists(options["fake::crash_once"])) {
+    std::ofstream(options["fake::crash_once"]) << "crashed once\n";
+    return 3;
+  }
   if (teams.size() < 2) teams.resize(2, "null");
   const long left = seed % 3, right = (seed / 3) % 3;
   const auto rcg = dir / (teams[0] + "_" + std::to_string(left) + "-vs-" + teams[1] + "_" + std::to_string(right) + ".rcg");

@@ -220,5 +220,34 @@ TEST(EvaluationSeries, ParallelGamesAlternateSidesAndResume) {
   EXPECT_EQ(again.str().find("game "), std::string::npos);
 }
 
+TEST(EvaluationSeries, AFailedGameIsPlayedAgain) {
+  const TempDir dir;
+  PortAllocator ports(defaultFirstPort(), 60000);
+  EvaluationConfig config;
+  config.out = dir.path() / "eval";
+  config.games = 2;
+  config.game = fakeSettings(dir.path());
+  config.game.server_args = {"fake::crash_once=" + (dir.path() / "crashed").string()};
+  std::ostringstream log;
+  const auto records = runEvaluation(config, ports, log);
+  EXPECT_EQ(records.size(), 2u);
+  EXPECT_TRUE(fs::exists(dir.path() / "crashed"));
+  EXPECT_NE(log.str().find("evaluate: game 1 failed (no final score"), std::string::npos) << log.str();
+  // With no attempt to spare, the failed game is given up, the others are played, and the series
+  // ends with an error naming it.
+  config.out = dir.path() / "eval2";
+  config.game.attempts = 1;
+  fs::remove(dir.path() / "crashed");
+  try {
+    runEvaluation(config, ports, log);
+    ADD_FAILURE() << "a given-up game must end the series with an error";
+  } catch (const GameError& e) {
+    EXPECT_NE(std::string(e.what()).find("evaluation games 1 failed"), std::string::npos) << e.what();
+  }
+  const auto played = loadResults(evaluationResults(config.out), evaluationCsvHeader()).records;
+  ASSERT_EQ(played.size(), 1u);
+  EXPECT_EQ(played[0].game, 2);
+}
+
 }  // namespace
 }  // namespace pg::experiment

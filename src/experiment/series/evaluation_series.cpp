@@ -64,6 +64,7 @@ std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAlloca
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr first_error;
+  std::vector<int> given_up;
   std::mutex mutex;
   const auto should_stop = [&failed] { return InterruptFlag::raised() || failed.load(); };
   const auto worker = [&] {
@@ -81,8 +82,7 @@ std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAlloca
             throw;
           } catch (const GameError& e) {
             if (attempt >= config.game.attempts) throw;
-            const std::lock_guard lock(mutex);
-            log << "evaluate: game " << game << " failed (" << e.what() << "); playing it again\n";
+            progress.note("evaluate: game " + std::to_string(game) + " failed (" + e.what() + "); playing it again");
           }
         }
         tidyGameFolder(config.game, dir);
@@ -91,6 +91,13 @@ std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAlloca
         progress.gameFinished(record);
         const std::lock_guard lock(mutex);
         records.push_back(record);
+      } catch (const GameInterrupted&) {
+        failed = true;
+      } catch (const GameError& e) {
+        // The games are independent: one that keeps failing must not cost the others.
+        progress.note("evaluate: game " + std::to_string(game) + " given up (" + e.what() + ")");
+        const std::lock_guard lock(mutex);
+        given_up.push_back(game);
       } catch (...) {
         const std::lock_guard lock(mutex);
         if (!first_error) first_error = std::current_exception();
@@ -107,6 +114,12 @@ std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAlloca
   }
   if (first_error) std::rethrow_exception(first_error);
   if (InterruptFlag::raised()) throw GameInterrupted("interrupted");
+  if (!given_up.empty()) {
+    std::sort(given_up.begin(), given_up.end());
+    std::string list;
+    for (const int game : given_up) list += (list.empty() ? "" : ", ") + std::to_string(game);
+    throw GameError("evaluation games " + list + " failed (see their server.log); run the command again to play them");
+  }
   std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) { return a.game < b.game; });
   return records;
 }

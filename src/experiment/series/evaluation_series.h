@@ -31,7 +31,8 @@ inline std::filesystem::path evaluationResults(const std::filesystem::path& out)
 TeamSetup prepareEvaluatedTeam(const EvaluationConfig& config);
 TeamSetup randomPassTeam();
 
-// Plays the missing games; returns all results sorted by game. Throws GameInterrupted or GameError.
+// Plays the missing games; returns all results sorted by game. Throws GameInterrupted, or GameError
+// after the other games were played when some game failed on every attempt.
 std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAllocator& ports, std::ostream& log);
 
 }  // namespace pg::experiment

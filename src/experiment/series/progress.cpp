@@ -31,4 +31,9 @@ void Progress::gameFinished(const GameRecord& record) {
   out_ << progressLine(record, total_, elapsed, remaining) << std::endl;
 }
 
+void Progress::note(const std::string& line) {
+  const std::lock_guard lock(mutex_);
+  out_ << line << std::endl;
+}
+
 }  // namespace pg::experiment

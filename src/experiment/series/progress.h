@@ -23,6 +23,8 @@ class Progress {
   // left uses the games of this run only. Thread-safe.
   Progress(int total_games, int already_done, std::ostream& out);
   void gameFinished(const GameRecord& record);
+  // Any other line of the series (a failed game...), written under the same lock.
+  void note(const std::string& line);
 
  private:
   using Clock = std::chrono::steady_clock;
