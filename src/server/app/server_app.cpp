@@ -119,20 +119,25 @@ void ServerApp::flushAll() {
 }
 
 void ServerApp::beginThink() {
-  for (std::size_t i = 0; i < clients_.size(); ++i) {
-    Client* c = clients_[i].get();
-    if (!c) continue;
-    const PlayerState& p = sim_.state().players[i];
-    c->done = false;
-    c->waited = p.enabled && p.connected;
-    if (c->waited) c->socket->queue("(think)", c->peer);
+  // After a step the players' (think) already went out with their sensors (sendSensors); only the
+  // very first think phase, before any step, is started here.
+  if (!thinks_sent_) {
+    for (std::size_t i = 0; i < clients_.size(); ++i) {
+      Client* c = clients_[i].get();
+      if (!c) continue;
+      const PlayerState& p = sim_.state().players[i];
+      c->done = false;
+      c->waited = p.enabled && p.connected;
+      if (c->waited) c->socket->queue("(think)", c->peer);
+    }
   }
+  thinks_sent_ = false;
   if (trainer_) {
     trainer_->done = false;
     trainer_->waited = trainer_->eye;
     if (trainer_->waited) trainer_->socket->queue("(think)", trainer_->peer);
   }
-  flushAll();  // one sendmmsg per client: sense_body, hear, see and think of the cycle
+  flushAll();
 }
 
 bool ServerApp::allDone() const {
@@ -205,16 +210,28 @@ void ServerApp::sendSensors() {
     }
   }
   aural_.deliver(world, sensor_rng_, [this](PlayerId id, std::string_view text) { sendToPlayer(id.index(), text); });
+  const bool synch = sp.synch_mode;
   for (std::size_t i = 0; i < clients_.size(); ++i) {
     Client* c = clients_[i].get();
+    if (!c) continue;
     const PlayerState& p = world.players[i];
-    if (!c || !p.enabled || !p.connected || !p.synch_see) continue;
-    if (++c->see_count < synchSeeInterval(p.view_width)) continue;
-    c->see_count = 0;
-    buffer_.clear();
-    visual_.build(world, p.id, sensor_rng_, buffer_);
-    c->socket->queue(buffer_.view(), c->peer);
+    const bool active = p.enabled && p.connected;
+    if (active && p.synch_see && ++c->see_count >= synchSeeInterval(p.view_width)) {
+      c->see_count = 0;
+      buffer_.clear();
+      visual_.build(world, p.id, sensor_rng_, buffer_);
+      c->socket->queue(buffer_.view(), c->peer);
+    }
+    if (synch) {
+      // The think goes out with this client's sensors at once (one sendmmsg), so the client can
+      // start while the server still builds the others' messages.
+      c->done = false;
+      c->waited = active;
+      if (active) c->socket->queue("(think)", c->peer);
+      c->socket->flush();
+    }
   }
+  thinks_sent_ = synch;
   if (trainer_ && trainer_->eye) {
     buffer_.clear();
     buildSeeGlobal(world, sp, buffer_);

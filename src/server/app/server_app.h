@@ -128,6 +128,7 @@ class ServerApp final : public CycleLoop {
   bool finalized_ = false;
   std::atomic<bool> stop_requested_{false};
   int consecutive_missed_ = 0;
+  bool thinks_sent_ = false;  // sendSensors() already sent this cycle's (think)s
   std::string final_rcg_, final_rcl_;
   MessageBuffer buffer_;
   ServerProfile profile_;
