@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Team benchmark: one full game of the team against itself on the project's soccer_server in synch
 # mode (auto_mode, no extra time, no penalties), 2 x scripts/start_team.sh = 22 build/bin/player.
-# Prints the wall time, the simulated cycles per wall second and the score.
+# Prints the wall time (all of it, and from the kick-off on), the cycles per second of the game part,
+# the cycles missed by slow players and the score.
 #
 # Usage: bench/team/run_team_game.sh [--build DIR] [--half-time SECONDS] [--seed N] [--keep]
 #                                    [player options...]   (e.g. --policy random; default: learn)
@@ -67,6 +68,12 @@ sleep 3  # the left team takes the left side: it connects completely first
   > "$work/right.out" 2>&1 &
 right_pid=$!
 
+# The game starts with the first show record in the running game log (written as it goes).
+kick_off=
+while kill -0 "$server_pid" 2>/dev/null; do
+  if grep -q -m 1 '^(show ' "$work/incomplete.rcg" 2>/dev/null; then kick_off=$(date +%s.%N); break; fi
+  sleep 0.05
+done
 wait "$server_pid"
 status=$?
 server_pid=
@@ -79,9 +86,11 @@ rcg=$(ls "$work"/*.rcg 2>/dev/null | grep -v incomplete | head -n 1)
 cycles=0
 [ -n "$rcg" ] && cycles=$(grep -o '^(show [0-9]*' "$rcg" | tail -n 1 | cut -d' ' -f2)
 missed=$(grep -c 'missed a cycle' "$work/server.err")
-awk -v s="$start" -v e="$end" -v c="$cycles" -v r="$result" -v m="$missed" -v st="$status" 'BEGIN {
-  w = e - s
-  printf "wall_seconds %.1f\ncycles %d\ncycles_per_second %.1f\nmissed_cycles %d\nserver_exit %d\n", w, c, (w > 0 ? c / w : 0), m, st
+awk -v s="$start" -v k="${kick_off:-$start}" -v e="$end" -v c="$cycles" -v r="$result" -v m="$missed" \
+    -v st="$status" 'BEGIN {
+  w = e - s; g = e - k
+  printf "wall_seconds %.1f\ngame_seconds %.1f\ncycles %d\ncycles_per_second %.1f\nmissed_cycles %d\nserver_exit %d\n",
+         w, g, c, (g > 0 ? c / g : 0), m, st
   n = split(r, f, " ")
   if (n == 5) printf "score %s %s - %s %s\n", f[2], f[3], f[4], f[5]; else print "score unknown (no RESULT line)"
 }'
