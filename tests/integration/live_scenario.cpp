@@ -78,6 +78,7 @@ ScenarioResult runScenario(const ScenarioSpec& spec) {
     const TruthFrame& now = frames.back();
     if (!player && now.find("Other", 1)) startOurs();  // the right side is ours once Other holds the left
     if (placed_at < 0) {
+      if (frames.size() > 1000) stop = true;  // the player never connected: give up (not completed)
       if (!now.find("Live", 1)) return {};
       placed_at = now.time;
       return placementCommands(spec.placement, spec.right_side);
@@ -94,7 +95,7 @@ ScenarioResult runScenario(const ScenarioSpec& spec) {
   };
   // Generous wall limit: synch cycles take milliseconds, real-time ones 100 ms each.
   const auto limit = std::chrono::milliseconds(spec.synch ? 15000 : 3000 + 120 * spec.cycles);
-  result.completed = trainer.run(script, 100000, limit);
+  result.completed = trainer.run(script, 100000, limit) && placed_at >= 0;
 
   if (player) player->stop();
   if (other) other->stop();
