@@ -57,6 +57,10 @@ TEST(CommandLine, LearnAndEvaluate) {
   const auto* learn = std::get_if<LearnCommand>(&l);
   ASSERT_TRUE(learn) << errorOf(l);
   EXPECT_TRUE(learn->jobs_given);
+  EXPECT_EQ(learn->checkpoints, (std::vector<int>{3}));
+  const auto full = parse({"learn", "--out", "/tmp/r"});
+  ASSERT_TRUE(std::get_if<LearnCommand>(&full)) << errorOf(full);
+  EXPECT_EQ(std::get<LearnCommand>(full).checkpoints, (std::vector<int>{5, 10, 30, 50}));
   EXPECT_DOUBLE_EQ(learn->temperature, 10.0);
   EXPECT_DOUBLE_EQ(learn->learning_rate, 0.1);
   const auto e = parse({"evaluate", "--weights", "none", "--out", "/tmp/e", "--jobs", "2"});
@@ -78,6 +82,8 @@ TEST(CommandLine, Errors) {
   EXPECT_NE(errorOf(parse({"play", "--half-time", "-3"})).find("half-time"), std::string::npos);
   EXPECT_NE(errorOf(parse({"learn", "--games", "5"})).find("out"), std::string::npos);
   EXPECT_NE(errorOf(parse({"learn", "--out", "r", "--games", "0"})).find("games"), std::string::npos);
+  EXPECT_NE(errorOf(parse({"learn", "--out", "r", "--games", "20", "--checkpoints", "5,30"})).find("exceed"),
+            std::string::npos);
   EXPECT_NE(errorOf(parse({"evaluate", "--out", "e"})).find("weights"), std::string::npos);
   EXPECT_NE(errorOf(parse({"evaluate", "--weights", "w", "--out", "e", "--jobs", "0"})).find("jobs"),
             std::string::npos);

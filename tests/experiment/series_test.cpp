@@ -220,6 +220,24 @@ TEST(EvaluationSeries, ParallelGamesAlternateSidesAndResume) {
   EXPECT_EQ(again.str().find("game "), std::string::npos);
 }
 
+TEST(EvaluationSeries, RefusesWeightsFolderWithoutWeights) {
+  const TempDir dir;
+  PortAllocator ports(defaultFirstPort(), 60000);
+  EvaluationConfig config;
+  config.out = dir.path() / "eval";
+  config.weights = dir.path() / "empty";
+  config.game = fakeSettings(dir.path());
+  std::ostringstream log;
+  EXPECT_THROW(runEvaluation(config, ports, log), std::runtime_error);  // missing folder
+  fs::create_directories(*config.weights);
+  try {
+    runEvaluation(config, ports, log);
+    ADD_FAILURE() << "an empty weights folder must be refused";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no .weights file"), std::string::npos) << e.what();
+  }
+}
+
 TEST(EvaluationSeries, AFailedGameIsPlayedAgain) {
   const TempDir dir;
   PortAllocator ports(defaultFirstPort(), 60000);

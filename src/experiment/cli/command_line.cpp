@@ -193,7 +193,8 @@ Command parseLearn(const std::vector<std::string>& args, const InstallPaths& ins
   d.add_options()("help", "print this help")("games", po::value(&c.games)->default_value(50), "learning games")
       ("out", po::value(&out)->required(), "run folder, e.g. runs/NAME")
       ("seed", po::value(&c.seed)->default_value(1), "base seed (game k gets seed + k)")
-      ("checkpoints", po::value(&checkpoints), "games after which the weights are kept (default 5,10,30,50)")
+      ("checkpoints", po::value(&checkpoints),
+       "games after which the weights are kept (default 5,10,30,50 up to --games, and --games)")
       ("temperature", po::value(&c.temperature)->default_value(10.0), "T while learning")
       ("learning-rate", po::value(&c.learning_rate)->default_value(0.1), "epsilon")
       ("jobs", po::value(&jobs), "ignored: learning games run one after another");
@@ -202,9 +203,19 @@ Command parseLearn(const std::vector<std::string>& args, const InstallPaths& ins
   const auto vm = parse(args, d);
   c.game = toSettings(game, install);
   c.out = absolute(out);
-  c.checkpoints = checkpointsOrFail(checkpoints);
   c.jobs_given = vm.count("jobs") > 0;
   requirePositive(c.games, "--games");
+  if (vm.count("checkpoints")) {
+    c.checkpoints = checkpointsOrFail(checkpoints);
+    if (c.checkpoints.back() > c.games)
+      throw ParseFailure{"--checkpoints must not exceed --games (" + std::to_string(c.games) + ")"};
+  } else {
+    // The paper's 5, 10, 30, 50 as far as the run goes, and always the last game.
+    c.checkpoints.clear();
+    for (const int n : {5, 10, 30, 50})
+      if (n < c.games) c.checkpoints.push_back(n);
+    c.checkpoints.push_back(c.games);
+  }
   if (c.temperature <= 0.0) throw ParseFailure{"--temperature must be positive"};
   if (c.learning_rate < 0.0) throw ParseFailure{"--learning-rate must not be negative"};
   return c;

@@ -26,6 +26,11 @@ TeamSetup prepareEvaluatedTeam(const EvaluationConfig& config) {
   if (!config.weights) return team;
   if (!fs::is_directory(*config.weights))
     throw std::runtime_error("weights folder " + config.weights->string() + " does not exist");
+  // Greedy players refuse to start without their file; say so once instead of 22 times per game.
+  bool has_weights = false;
+  for (const auto& entry : fs::directory_iterator(*config.weights))
+    has_weights = has_weights || entry.path().extension() == ".weights";
+  if (!has_weights) throw std::runtime_error("weights folder " + config.weights->string() + " holds no .weights file");
   const fs::path copy = config.out / "weights";
   replaceWithCopy(*config.weights, copy);
   team.policy = "greedy";
