@@ -19,6 +19,9 @@ namespace pg::experiment {
 namespace fs = std::filesystem;
 namespace {
 
+// The stand-in server does not care about connection order, so the games start without pauses.
+const StartPacing kQuickStart{std::chrono::milliseconds(5), std::chrono::milliseconds(2), std::chrono::milliseconds(5)};
+
 GameSettings fakeSettings(const fs::path& root) {
   GameSettings s;
   s.server = EXPERIMENT_FAKE_SERVER;
@@ -26,6 +29,7 @@ GameSettings fakeSettings(const fs::path& root) {
   s.working_dir = root;
   s.half_time = 10.0;
   s.timeout = std::chrono::seconds(20);
+  s.pacing = kQuickStart;
   return s;
 }
 
@@ -39,6 +43,7 @@ GameSpec fakeGame(const fs::path& dir, std::uint64_t seed) {
   spec.seed = seed;
   spec.out_dir = dir / "game";
   spec.timeout = std::chrono::seconds(20);
+  spec.pacing = kQuickStart;
   return spec;
 }
 
@@ -122,7 +127,7 @@ TEST(PlayGame, TimeoutStopsEverything) {
   PortAllocator ports(defaultFirstPort(), 60000);
   GameSpec spec = fakeGame(dir.path(), 1);
   spec.extra_server_args = {"fake::hang=true"};
-  spec.timeout = std::chrono::seconds(3);
+  spec.timeout = std::chrono::seconds(2);
   EXPECT_THROW(playGame(spec, ports, [] { return false; }), GameError);
   // The server held the port; after the clean stop it is free again.
   const std::string log = readTextFile(dir.path() / "game" / "server.log");
@@ -135,7 +140,7 @@ TEST(PlayGame, StopRequestInterrupts) {
   GameSpec spec = fakeGame(dir.path(), 1);
   spec.extra_server_args = {"fake::hang=true"};
   const auto start = std::chrono::steady_clock::now();
-  const auto stop = [start] { return std::chrono::steady_clock::now() - start > std::chrono::seconds(3); };
+  const auto stop = [start] { return std::chrono::steady_clock::now() - start > std::chrono::seconds(2); };
   EXPECT_THROW(playGame(spec, ports, stop), GameInterrupted);
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
 }

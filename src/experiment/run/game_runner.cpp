@@ -13,11 +13,6 @@ using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
 constexpr int kPlayersPerTeam = 11;
-// The server hands out uniform numbers in connection order, and the first team to connect plays on
-// the left: the goalie must be in before its team mates, the left team before the right one.
-constexpr milliseconds kAfterGoalie{400};
-constexpr milliseconds kBetweenPlayers{40};
-constexpr milliseconds kBetweenTeams{400};
 constexpr milliseconds kServerStartLimit{10000};
 constexpr milliseconds kPollInterval{100};
 // Players save their weights when the game ends; give them time to do so before stopping them.
@@ -48,7 +43,7 @@ class Game {
     deadline_ = started + effectiveTimeout(spec_);
     startServer();
     startTeam(spec_.left, false, spec_.out_dir / "left_players.log");
-    pause(kBetweenTeams);
+    pause(spec_.pacing.between_teams);
     startTeam(spec_.right, true, spec_.out_dir / "right_players.log");
     waitForServer();
     GameOutcome outcome;
@@ -103,7 +98,7 @@ class Game {
     for (int index = 0; index < kPlayersPerTeam; ++index) {
       const auto args = playerArguments(team, ports_.playerPort(), index, playerSeed(spec_.seed, right_team, index));
       players_.emplace_back(LaunchSpec{spec_.player, args, log, {}, spec_.working_dir});
-      pause(index == 0 ? kAfterGoalie : kBetweenPlayers);
+      pause(index == 0 ? spec_.pacing.after_goalie : spec_.pacing.between_players);
     }
   }
 

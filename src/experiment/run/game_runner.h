@@ -25,6 +25,14 @@ struct TeamSetup {
   std::vector<std::string> extra_args;  // appended to every player's command line
 };
 
+// The server hands out uniform numbers in connection order, and the first team to connect plays on
+// the left: the goalie must be in before its team mates, the left team before the right one.
+struct StartPacing {
+  std::chrono::milliseconds after_goalie{400};
+  std::chrono::milliseconds between_players{40};
+  std::chrono::milliseconds between_teams{400};
+};
+
 struct GameSpec {
   std::filesystem::path server;  // build/bin/soccer_server or a real rcssserver
   std::filesystem::path player;  // build/bin/player
@@ -36,6 +44,7 @@ struct GameSpec {
   std::filesystem::path out_dir;       // logs of this game: .rcg, .rcl, server.log, players
   std::chrono::seconds timeout{0};     // 0: derived from half_time
   std::vector<std::string> extra_server_args;
+  StartPacing pacing;
 };
 
 struct GameOutcome {

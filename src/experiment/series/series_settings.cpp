@@ -32,6 +32,7 @@ GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, 
   spec.out_dir = game_dir;
   spec.timeout = settings.timeout;
   spec.extra_server_args = settings.server_args;
+  spec.pacing = settings.pacing;
   return spec;
 }
 

@@ -23,6 +23,7 @@ struct GameSettings {
   bool keep_text_logs = false;  // keep the .rcl of series games (the .rcg is always kept)
   bool gzip_game_logs = true;   // gzip the .rcg of series games (a full game is about 20 MB, 2 MB gzipped)
   int attempts = 2;             // a game that fails (timeout, crash) is played again once
+  StartPacing pacing;
 };
 
 // Team names of the series (1-15 characters, as the player requires).
