@@ -10,8 +10,21 @@ namespace {
 
 double quantize(double v, double q) { return std::rint(v / q) * q; }
 
-// rcssserver truncates towards zero for the sense_body angles (unlike the rounding in `see`).
-int truncatedDeg(double deg) { return static_cast<int>(deg); }
+// rcssserver keeps the body and neck angles in radians and prints sense_body angles as
+// (int)(rad * 180/pi), truncating towards zero. Our state holds degrees, so a value such as 30 makes
+// the same round trip (30 deg -> 0.5235987... rad -> 29.999999... -> 29) to print the same integer.
+constexpr double kRadPerDegree = std::numbers::pi / 180.0;
+constexpr double kDegreePerRad = 180.0 / std::numbers::pi;
+double toRad(double deg) { return deg * kRadPerDegree; }
+int truncatedDegFromRad(double rad) { return static_cast<int>(rad * kDegreePerRad); }
+
+// rcssserver's normalize_angle: into [-pi, pi].
+double normalizeRad(double rad) {
+  if (std::abs(rad) > 2.0 * std::numbers::pi) rad = std::fmod(rad, 2.0 * std::numbers::pi);
+  if (rad < -std::numbers::pi) rad += 2.0 * std::numbers::pi;
+  if (rad > std::numbers::pi) rad -= 2.0 * std::numbers::pi;
+  return rad;
+}
 
 const char* widthName(ViewWidth w) {
   switch (w) {
@@ -44,10 +57,10 @@ void buildSenseBody(const WorldState& world, const ServerParam& sp, PlayerId id,
   out.put(" (view_mode ").put(p.view_high ? "high " : "low ").put(widthName(p.view_width)).put(')');
   out.put(" (stamina ").putNumber(p.stamina).put(' ').putNumber(p.effort).put(' ').putNumber(p.capacity).put(')');
   const double speed = quantize(p.vel.norm(), 0.01);
-  const double vel_dir = (p.vel.x() == 0.0 && p.vel.y() == 0.0) ? 0.0 : std::atan2(p.vel.y(), p.vel.x()) * kDegPerRad;
+  const double vel_dir = (p.vel.x() == 0.0 && p.vel.y() == 0.0) ? 0.0 : std::atan2(p.vel.y(), p.vel.x());
   out.put(" (speed ").putNumber(speed).put(' ')
-      .putInt(truncatedDeg(normalizeDeg(vel_dir - p.body_committed - p.neck_committed))).put(')');
-  out.put(" (head_angle ").putInt(truncatedDeg(p.neck_committed)).put(')');
+      .putInt(truncatedDegFromRad(normalizeRad(vel_dir - toRad(p.body_committed) - toRad(p.neck_committed)))).put(')');
+  out.put(" (head_angle ").putInt(truncatedDegFromRad(toRad(p.neck_committed))).put(')');
   const CommandCounters& c = p.counters;
   out.put(" (kick ").putInt(c.kick).put(") (dash ").putInt(c.dash).put(") (turn ").putInt(c.turn);
   out.put(") (say ").putInt(c.say).put(") (turn_neck ").putInt(c.turn_neck).put(") (catch ").putInt(c.catch_);
