@@ -248,7 +248,7 @@ void ServerApp::flushEvents() {
     buildRefereeHear(k < ev.referee_times.size() ? ev.referee_times[k] : g.time, ev.referee[k], buffer_);
     for (std::size_t i = 0; i < clients_.size(); ++i)
       if (clients_[i] && sim_.state().players[i].enabled) clients_[i]->socket->queue(buffer_.view(), clients_[i]->peer);
-    if (trainer_) trainer_->socket->queue(buffer_.view(), trainer_->peer);
+    if (trainer_ && trainer_->ear) trainer_->socket->queue(buffer_.view(), trainer_->peer);
     if (rcl_) rcl_->referee(g, ev.referee[k]);
   }
   for (const PlayerTypeChange& change : ev.type_changes) {

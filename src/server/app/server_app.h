@@ -78,6 +78,7 @@ class ServerApp final : public CycleLoop {
   };
   struct Trainer : Client {
     bool eye = false;
+    bool ear = false;  // (ear on): referee messages reach the trainer only then, as on rcssserver
     double version = 19.0;
   };
 

@@ -220,6 +220,7 @@ void ServerApp::executeTrainer(std::string_view bytes) {
   for (const std::string& reply : r.replies) trainer_->socket->queue(reply, trainer_->peer);
   if (r.done) trainer_->done = true;
   if (r.eye) trainer_->eye = *r.eye;
+  if (r.ear) trainer_->ear = *r.ear;
   flushEvents();
 }
 
