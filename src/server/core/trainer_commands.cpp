@@ -37,6 +37,18 @@ class Cursor {
     s_.remove_prefix(n);
     return w;
   }
+  // A command name as rcssserver's trainer reads it: the longest run of [-0-9a-zA-Z.+*/?<>_].
+  std::string commandName() {
+    skipSpace();
+    const auto allowed = [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) != 0 || std::string_view("-.+*/?<>_").find(ch) != std::string_view::npos;
+    };
+    std::size_t n = 0;
+    while (n < s_.size() && allowed(s_[n])) ++n;
+    std::string w(s_.substr(0, n));
+    s_.remove_prefix(n);
+    return w;
+  }
   std::string until(char stop) {
     const std::size_t n = std::min(s_.find(stop), s_.size());
     std::string w(s_.substr(0, n));
@@ -66,6 +78,8 @@ std::string fmt(double v) {
 
 }  // namespace
 
+// Like rcssserver's trainer, one datagram is one command: whatever follows it (a second command,
+// a `(done)`) is not read.
 TrainerResult Simulation::executeTrainerCommand(std::string_view datagram) {
   TrainerResult r;
   freshenFlags();
@@ -75,7 +89,7 @@ TrainerResult Simulation::executeTrainerCommand(std::string_view datagram) {
     reply("(error illegal_command_form)");
     return r;
   }
-  const std::string com = c.word();
+  const std::string com = c.commandName();
   if (com.empty()) {
     reply("(error illegal_command_form)");
   } else if (com == "start") {

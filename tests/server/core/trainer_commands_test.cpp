@@ -78,5 +78,23 @@ TEST(Trainer, SayIsQueuedForHearDelivery) {
   EXPECT_EQ(ev.trainer_says[0], "go left");
 }
 
+// rcssserver's Coach::parseMsg hands the whole datagram to one parse_command, which reads the first
+// command only: "(change_mode play_on)(move (ball) 5 5)" changes the mode and ignores the move, and a
+// trailing (done) is not seen. The command name is the run of [-0-9a-zA-Z.+*/?<>_] after '('.
+TEST(Trainer, OneCommandPerDatagramAsTheRealServer) {
+  auto sim = makeTrainerGame();
+  const Vec2 ball = sim->state().ball.pos;
+  const TrainerResult r = sim->executeTrainerCommand("(change_mode play_on)(move (ball) 5 5)(done)");
+  EXPECT_EQ(only(r), "(ok change_mode)");
+  EXPECT_FALSE(r.done);
+  EXPECT_EQ(sim->state().game.play_mode, PlayMode::PlayOn);
+  EXPECT_EQ(sim->state().ball.pos, ball);
+  EXPECT_EQ(only(sim->executeTrainerCommand("(ear on)(eye on)")), "(ok ear on)");
+  EXPECT_EQ(only(sim->executeTrainerCommand("(check_ball)(fly)")).rfind("(ok check_ball ", 0), 0u);
+  EXPECT_EQ(only(sim->executeTrainerCommand("(done)(check_ball)")), "<0 replies>");
+  EXPECT_EQ(only(sim->executeTrainerCommand("(recover!)")), "(ok recover)\n");  // name stops at '!'
+  EXPECT_EQ(only(sim->executeTrainerCommand("(!recover)")), "(error illegal_command_form)");
+}
+
 }  // namespace
 }  // namespace pg::server::test
