@@ -34,6 +34,7 @@ if(TARGET server_core)
     app/options.cpp
     app/server_app.cpp
     app/server_clients.cpp
+    app/online_coaches.cpp
   )
   target_link_libraries(server_app PUBLIC server_core server_net server_log server_sensors common
                                    PRIVATE passgrad_warnings)

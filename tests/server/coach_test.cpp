@@ -72,5 +72,88 @@ TEST(Trainer, HearsTheRefereeOnlyWithItsEarOn) {
   EXPECT_FALSE(anyStartsWith(receiveAll(trainer), "(hear "));
 }
 
+// rcssserver's Stadium::parseOnlineCoachInit / initOnlineCoach replies.
+TEST(OnlineCoach, InitRepliesAsTheRealServer) {
+  TestServer server({"server::synch_mode=true"});
+  UdpClient player;
+  player.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(player, "(ok synch_see)");
+  const auto first = [&](const std::string& init) {
+    UdpClient c;
+    c.sendTo(init, server.onlineCoachPort());
+    const auto r = c.receive(2000ms);
+    return r ? *r : std::string("<nothing>");
+  };
+  EXPECT_EQ(first("(init Beta (version 19))"), "(error no_such_team)");
+  EXPECT_EQ(first("(hello)"), "(error illegal_command_form)");
+  EXPECT_EQ(first("(init Alpha (version 4))"), "(error illegal_client_version)");
+  EXPECT_EQ(first("(init Alpha (version 19)x)"), "(error illegal_client_version)");
+  EXPECT_EQ(first("(init Alpha bad!name (version 19))"), "(error illegal_coachname_or_too_long_coachname)");
+
+  UdpClient coach;
+  coach.sendTo("(init Alpha Coach (version 19))", server.onlineCoachPort());
+  const auto welcome = receiveAll(coach);
+  ASSERT_EQ(welcome.size(), 1u + 1 + 1 + 18);
+  EXPECT_EQ(welcome[0], "(init l ok)");
+  EXPECT_EQ(welcome[1].rfind("(server_param ", 0), 0u);
+  EXPECT_NE(welcome[1].find("(penalty_shoot_outs "), std::string::npos);
+  EXPECT_EQ(welcome[2].rfind("(player_param ", 0), 0u);
+  EXPECT_EQ(welcome[3].rfind("(player_type (id 0)", 0), 0u);
+  EXPECT_NE(coach.lastSourcePort(), server.onlineCoachPort()) << "the coach gets its own socket";
+  EXPECT_EQ(first("(init Alpha (version 19))"), "(error already_have_coach)");
+}
+
+// The next datagram that is not a see_global or hear.
+std::string nextReply(UdpClient& c) {
+  while (auto m = c.receive(2000ms))
+    if (m->rfind("(see_global ", 0) != 0 && m->rfind("(hear ", 0) != 0) return *m;
+  return "<nothing>";
+}
+
+TEST(OnlineCoach, SeesTheFieldEachCycleWithItsEyeOnAndChangesPlayerTypes) {
+  TestServer server({"server::synch_mode=true"});
+  UdpClient player;
+  player.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(player, "(ok synch_see)");
+  UdpClient coach;
+  coach.sendTo("(init Alpha (version 19))", server.onlineCoachPort());
+  receiveAll(coach);
+  for (int k = 0; k < 2; ++k) playerCycle(player);
+  EXPECT_FALSE(anyStartsWith(receiveAll(coach, 100ms), "(see_global ")) << "eye off by default";
+
+  coach.send("(change_player_type 1 3)");
+  EXPECT_EQ(nextReply(coach), "(ok change_player_type 1 3)");
+  auto to_player = playerCycle(player);  // the sensors queued before the change, then the change
+  for (const auto& m : playerCycle(player)) to_player.push_back(m);
+  EXPECT_TRUE(contains(to_player, "(change_player_type 1 3)"));
+  coach.send("(change_player_type 1 99)");
+  EXPECT_EQ(nextReply(coach), "(error out_of_range_player_type)");
+  coach.send("(change_player_type 7 2)");
+  EXPECT_EQ(nextReply(coach), "(warning no_such_player)");
+  coach.send("(change_player_type one)");
+  EXPECT_EQ(nextReply(coach), "(error illegal_command_form)");
+  coach.send("(say (freeform \"pass more\"))");
+  EXPECT_EQ(nextReply(coach), "(ok say)");
+  auto heard = playerCycle(player);
+  for (const auto& m : playerCycle(player)) heard.push_back(m);
+  EXPECT_TRUE(std::any_of(heard.begin(), heard.end(), [](const std::string& m) {
+    return m.find(" online_coach_left (freeform \"pass more\"))") != std::string::npos;
+  }));
+  coach.send("(fly)");
+  EXPECT_EQ(nextReply(coach), "(error unknown_command)");
+
+  coach.send("(eye on)");
+  EXPECT_EQ(nextReply(coach), "(ok eye on)");
+  for (int k = 0; k < 4; ++k) playerCycle(player);
+  const auto seen = receiveAll(coach, 100ms);
+  const auto sees = std::count_if(seen.begin(), seen.end(), [](const std::string& m) { return m.rfind("(see_global ", 0) == 0; });
+  EXPECT_GE(sees, 3);
+  EXPECT_TRUE(std::any_of(seen.begin(), seen.end(), [](const std::string& m) {
+    return m.rfind("(see_global ", 0) == 0 && m.find("((p \"Alpha\" 1 3)") != std::string::npos;
+  }));
+  coach.send("(eye off)");
+  EXPECT_EQ(nextReply(coach), "(ok eye off)");
+}
+
 }  // namespace
 }  // namespace pg::server

@@ -40,6 +40,7 @@ class TestServer {
   }
   int port() const { return app_->playerPort(); }
   int trainerPort() const { return app_->trainerPort(); }
+  int onlineCoachPort() const { return app_->onlineCoachPort(); }
   ServerApp& app() { return *app_; }
   // Only after stop()/join().
   std::string out() const { return out_.str(); }

@@ -116,6 +116,8 @@ void ServerApp::flushAll() {
   for (auto& c : clients_)
     if (c) c->socket->flush();
   if (trainer_) trainer_->socket->flush();
+  for (auto& c : olcoaches_)
+    if (c) c->socket->flush();
 }
 
 void ServerApp::beginThink() {
@@ -237,6 +239,7 @@ void ServerApp::sendSensors() {
     buildSeeGlobal(world, sp, buffer_);
     trainer_->socket->queue(buffer_.view(), trainer_->peer);
   }
+  sendOnlineCoachVisuals();
 }
 
 void ServerApp::flushEvents() {
@@ -249,6 +252,7 @@ void ServerApp::flushEvents() {
     for (std::size_t i = 0; i < clients_.size(); ++i)
       if (clients_[i] && sim_.state().players[i].enabled) clients_[i]->socket->queue(buffer_.view(), clients_[i]->peer);
     if (trainer_ && trainer_->ear) trainer_->socket->queue(buffer_.view(), trainer_->peer);
+    sendToOnlineCoaches(buffer_.view());
     if (rcl_) rcl_->referee(g, ev.referee[k]);
   }
   for (const PlayerTypeChange& change : ev.type_changes) {

@@ -88,6 +88,20 @@ class ServerApp final : public CycleLoop {
   void onTrainerDatagram(std::string_view bytes);
   void onOnlineCoachPort(const UdpEndpoint& from, std::string_view bytes);
 
+  // Online coaches (online_coaches.cpp): one per team, on olcoach_port, then on their own socket.
+  struct OnlineCoach : Client {
+    Side side = Side::Left;
+    bool eye = false;
+    double version = 19.0;
+    int freeform_said = 0;
+  };
+  void initOnlineCoach(const UdpEndpoint& from, std::string_view text);
+  void onOnlineCoachDatagram(Side side, std::string_view bytes);
+  void executeOnlineCoach(OnlineCoach& coach, std::string_view text);
+  void onlineCoachSay(OnlineCoach& coach, std::string_view text);
+  void sendOnlineCoachVisuals();
+  void sendToOnlineCoaches(std::string_view text);
+
   void executePlayer(int index, std::string_view text);
   void executeTrainer(std::string_view text);
   void executePending();
@@ -123,6 +137,7 @@ class ServerApp final : public CycleLoop {
   std::array<std::unique_ptr<Client>, kMaxPlayers> clients_;
   std::map<UdpEndpoint, int> client_of_peer_;
   std::unique_ptr<Trainer> trainer_;
+  std::array<std::unique_ptr<OnlineCoach>, 2> olcoaches_;
   int player_port_ = 0, trainer_port_ = 0, olcoach_port_ = 0;
 
   bool finished_ = false;

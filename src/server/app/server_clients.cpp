@@ -224,9 +224,4 @@ void ServerApp::executeTrainer(std::string_view bytes) {
   flushEvents();
 }
 
-void ServerApp::onOnlineCoachPort(const UdpEndpoint& from, std::string_view bytes) {
-  // Online coaches are not supported by this server (spec 11 allows leaving them out).
-  if (!withoutTerminator(bytes).empty()) olcoach_socket_->queue("(error unknown_command)", from);
-}
-
 }  // namespace pg::server
