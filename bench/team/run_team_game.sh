@@ -10,6 +10,8 @@
 #   --half-time  server::half_time in seconds (default 300 = 3000 cycles, a full 6000-cycle game)
 #   --keep       keep the temporary folder (server output, .rcg, player logs, weights)
 # The midfielders' weights go into the temporary folder, never into the project's weights/.
+# Then the figures of bench/team/game_stats (score, passes, shots, set plays, player errors) when
+# $build/bin/game_stats is built; STATS_TSV=FILE also appends them as one tab-separated line.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$root/build
@@ -63,7 +65,14 @@ export PLAYER_BIN=$build/bin/player LOG_ROOT=$work/logs
 "$root/scripts/start_team.sh" -h 127.0.0.1 -p "$port" -t Left --seed "$seed" --weights "$work/weights-left" "$@" \
   > "$work/left.out" 2>&1 &
 left_pid=$!
-sleep 3  # the left team takes the left side: it connects completely first
+# The left team takes the left side: it connects completely first (its 11th player has a number).
+left_logs=
+for _ in $(seq 600); do
+  left_logs=$(sed -n 's/.*player logs in //p' "$work/left.out" | head -n 1)
+  [ -n "$left_logs" ] && grep -q "connected as" "$left_logs/player-11.log" 2>/dev/null && break
+  kill -0 "$left_pid" 2>/dev/null || break
+  sleep 0.01
+done
 "$root/scripts/start_team.sh" -h 127.0.0.1 -p "$port" -t Right --seed "$((seed + 1))" --weights "$work/weights-right" "$@" \
   > "$work/right.out" 2>&1 &
 right_pid=$!
@@ -94,4 +103,11 @@ awk -v s="$start" -v k="${kick_off:-$start}" -v e="$end" -v c="$cycles" -v r="$r
   n = split(r, f, " ")
   if (n == 5) printf "score %s %s - %s %s\n", f[2], f[3], f[4], f[5]; else print "score unknown (no RESULT line)"
 }'
+# Per-game figures (bench/team/game_stats) when the tool is built.
+stats=$build/bin/game_stats
+if [ -x "$stats" ] && [ -n "$rcg" ]; then
+  right_logs=$(sed -n 's/.*player logs in //p' "$work/right.out" | head -n 1)
+  "$stats" "$rcg" --players "$left_logs" --players "$right_logs"
+  [ -n "${STATS_TSV:-}" ] && "$stats" "$rcg" --players "$left_logs" --players "$right_logs" --tsv >> "$STATS_TSV"
+fi
 [ "$status" -eq 0 ] && [ -n "$result" ]
