@@ -25,6 +25,9 @@ ServerConnection::ServerConnection(const std::string& host, int port, bool handl
   socket_.bind(udp::endpoint(udp::v4(), 0), ec);
   if (ec) throw std::runtime_error("cannot bind UDP socket: " + ec.message());
   buffer_.resize(kMaxDatagram + 1);
+  // receive() first reads whatever is queued without going through the reactor (one recvfrom instead
+  // of an epoll registration and wait per datagram); Asio's async reads work on it all the same.
+  socket_.non_blocking(true, ec);
   if (handle_stop_signals) {
     signals_.add(SIGINT);
     signals_.add(SIGTERM);
@@ -50,14 +53,33 @@ std::optional<std::string> ServerConnection::receive(std::chrono::milliseconds t
   std::optional<std::string> result;
   if (stop_requested_) return result;
   udp::endpoint sender;
+  const auto keep = [&](std::size_t n) {
+    while (n > 0 && buffer_[n - 1] == '\0') --n;
+    result.emplace(buffer_.data(), n);
+    // Any first answer fixes the peer: a server on a multi-homed host may answer from another address.
+    if (!peer_known_) {
+      peer_ = sender;
+      peer_known_ = true;
+    }
+  };
+  // A datagram already queued is read at once, without the reactor.
+  boost::system::error_code read_error;
+  const std::size_t ready = socket_.receive_from(asio::buffer(buffer_.data(), kMaxDatagram), sender, 0, read_error);
+  if (!read_error) {
+    keep(ready);
+    // Now and then let the reactor run, so that a stop signal is seen even when datagrams never stop.
+    if (++fast_reads_ % 32 == 0) {
+      io_.restart();
+      io_.poll();
+    }
+    return result;
+  }
   bool done = false;
+  std::size_t received = 0;
   socket_.async_receive_from(asio::buffer(buffer_.data(), kMaxDatagram), sender,
                              [&](const boost::system::error_code& ec, std::size_t n) {
                                done = true;
-                               if (ec) return;
-                               std::size_t len = n;
-                               while (len > 0 && buffer_[len - 1] == '\0') --len;
-                               result.emplace(buffer_.data(), len);
+                               if (!ec) received = n + 1;  // + 1: 0 means nothing came
                              });
   io_.restart();
   const auto until = std::chrono::steady_clock::now() + timeout;
@@ -70,11 +92,7 @@ std::optional<std::string> ServerConnection::receive(std::chrono::milliseconds t
     while (!done && io_.run_one() > 0) {
     }
   }
-  // Any first answer fixes the peer: a server on a multi-homed host may answer from another address.
-  if (result && !peer_known_) {
-    peer_ = sender;
-    peer_known_ = true;
-  }
+  if (received > 0) keep(received - 1);
   return result;
 }
 

@@ -42,6 +42,7 @@ class ServerConnection {
   boost::asio::ip::udp::endpoint peer_;
   bool peer_known_ = false;
   std::string buffer_;
+  unsigned long fast_reads_ = 0;  // datagrams read without the reactor
 };
 
 // "(init TEAM (version V))" with "(goalie)" for the goalkeeper, or "(reconnect TEAM UNUM)".

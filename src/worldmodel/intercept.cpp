@@ -1,27 +1,26 @@
 #include "worldmodel/intercept.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <vector>
-
-#include "worldmodel/ball_model.h"
 
 namespace pg {
 namespace {
 
+constexpr int kMaxHorizon = 200;  // longer horizons are cut to this (a ball stops within ~100 cycles)
+
 // Distance covered by k full dashes straight ahead from rest, for k = 0..n (the server's order: accel,
 // speed clamp, move, decay).
-std::vector<double> dashDistances(const PlayerType& type, const ServerParam& sp, int n) {
-  std::vector<double> out(static_cast<std::size_t>(n) + 1, 0.0);
+void dashDistances(const PlayerType& type, const ServerParam& sp, int n, std::array<double, kMaxHorizon + 1>& out) {
   const double accel = std::min(sp.max_dash_power * type.dash_power_rate * type.effort_max, sp.player_accel_max);
   double speed = 0.0, covered = 0.0;
+  out[0] = 0.0;
   for (int k = 1; k <= n; ++k) {
     speed = std::min(speed + accel, type.player_speed_max);
     covered += speed;
     speed *= type.player_decay;
     out[static_cast<std::size_t>(k)] = covered;
   }
-  return out;
 }
 
 }  // namespace
@@ -38,28 +37,42 @@ int turnCyclesNeeded(double angle_diff_deg, double speed, const PlayerType& type
   return cycles;
 }
 
+// Called for every player each cycle, so the ball and the drift are stepped incrementally (no pow) and
+// the turn estimate (two atan2) is only computed when a straight run could make it at all.
 InterceptResult estimateIntercept(const InterceptInput& who, const PlayerType& type, const ServerParam& sp,
                                   const Vec2& ball_pos, const Vec2& ball_vel, int max_cycles) {
-  const std::vector<double> dash = dashDistances(type, sp, max_cycles);
-  InterceptResult result;
+  max_cycles = std::clamp(max_cycles, 0, kMaxHorizon);
+  std::array<double, kMaxHorizon + 1> dash;
+  dashDistances(type, sp, max_cycles, dash);
+  const double speed = who.vel.norm();
+  Vec2 ball = ball_pos, bvel = ball_vel;
+  Vec2 drift = who.pos, pvel = who.vel;  // where the player drifts to without any command
   for (int t = 0; t <= max_cycles; ++t) {
-    const Vec2 ball = ballPositionAfter(ball_pos, ball_vel, t, sp.ball_decay);
-    // Where the player drifts to without any command.
-    const Vec2 drift = ballPositionAfter(who.pos, who.vel, t, type.player_decay);
+    if (t > 0) {
+      ball += bvel;
+      bvel *= sp.ball_decay;
+      drift += pvel;
+      pvel *= type.player_decay;
+    }
     const Vec2 to_ball = ball - drift;
-    const double gap = to_ball.norm() - who.control_radius;
+    const double dist = to_ball.norm();
+    const double gap = dist - who.control_radius;
     if (gap <= 0.0) return {t, ball};
+    // At least one dash is needed; without a known body at least one turn as well.
+    const int min_turns = who.body ? 0 : 1;
+    if (t - min_turns <= 0 || dash[static_cast<std::size_t>(t - min_turns)] < gap) continue;
     int turns = 1;
     if (who.body) {
       const double angle = (directionOf(to_ball) - *who.body).abs();
       // Facing within the angle under which the control circle is seen is good enough.
-      const double tolerance = std::max(std::atan2(who.control_radius, to_ball.norm()) * kDegPerRad, 3.0);
-      turns = turnCyclesNeeded(angle, who.vel.norm(), type, sp, tolerance);
+      const double tolerance = std::max(std::atan2(who.control_radius, dist) * kDegPerRad, 3.0);
+      turns = turnCyclesNeeded(angle, speed, type, sp, tolerance);
     }
     const int dashes = t - turns;
     if (dashes > 0 && dash[static_cast<std::size_t>(dashes)] >= gap) return {t, ball};
   }
-  result.ball_pos = ballPositionAfter(ball_pos, ball_vel, max_cycles, sp.ball_decay);
+  InterceptResult result;
+  result.ball_pos = ball;
   return result;
 }
 
