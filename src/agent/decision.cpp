@@ -121,7 +121,9 @@ Intent decide(const Situation& s, DecisionContext& c) {
   if (!s.ball_known) return intent::SearchBall{};
 
   if (s.self_goalie) {
-    if (s.mode == PlayMode::PlayOn && s.ball_catchable) return intent::Catch{};
+    // A ball last touched by a teammate must not be caught (back pass: an indirect free kick for
+    // them); it is played like any ball at the feet, kicked away below.
+    if (s.mode == PlayMode::PlayOn && s.ball_catchable && !s.ball_last_touched_by_us) return intent::Catch{};
     if (s.ourFreeKick() && s.ball_kickable && inOwnPenaltyArea(s.ball_pos)) {
       if (s.cycles_in_mode < c.settings.goalie_hold_cycles) return intent::FaceBall{};
       return intent::Clear{clearTarget(s)};

@@ -34,6 +34,8 @@ struct Situation {
   Vec2 ball_vel = Vec2::Zero();
   bool ball_kickable = false;
   bool ball_catchable = false;
+  // The ball was last touched by one of us (self included): a goalie catch would be a back pass.
+  bool ball_last_touched_by_us = false;
   int self_intercept_cycles = -1;         // -1: not within the prediction horizon
 
   std::vector<KnownPlayer> teammates;  // self excluded

@@ -44,6 +44,7 @@ Situation situationFrom(const WorldModel& wm, int cycles_in_mode) {
   }
   s.ball_kickable = wm.ballKickable();
   s.ball_catchable = wm.ballCatchable();
+  s.ball_last_touched_by_us = wm.ballLastTouchedByUs();
   s.self_intercept_cycles = wm.selfIntercept().cycles;
   const int now = wm.cycle();
   for (const Player* p : wm.teammates()) {

@@ -108,6 +108,8 @@ void WorldModel::applyReferee(const RefereeEvent& event) {
 }
 
 void WorldModel::setPlayMode(PlayMode mode) {
+  // A restart: nobody has touched the ball since (play_on keeps the set play taker's kick).
+  if (mode != play_mode_ && mode != PlayMode::PlayOn) last_touch_ = {};
   play_mode_ = mode;
   // The referee puts the ball on the centre spot for every kick-off: known without seeing it.
   if (mode == PlayMode::BeforeKickOff || mode == PlayMode::KickOffLeft || mode == PlayMode::KickOffRight) {

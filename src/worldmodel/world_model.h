@@ -45,6 +45,16 @@ struct BallRace {
   bool ourBall() const;
 };
 
+// Who touched (kicked or tackled) the ball last, as far as this player can tell: its own kicks from
+// its kick counter, others' from the k/t flags of a see near the ball, or, when the ball's motion
+// changed in a see, the nearest player to it. Reset when the play mode changes (the referee's restart).
+struct BallTouch {
+  TeamRelation team = TeamRelation::Unknown;  // Unknown: nobody seen touching it since the restart
+  bool by_self = false;
+  int unum = 0;                               // 0 when not known
+  int cycle = kNeverSeen;
+};
+
 class WorldModel {
  public:
   explicit WorldModel(std::string team_name);
@@ -108,13 +118,18 @@ class WorldModel {
   // Nearest remembered player of that team to the ball (Unknown = any player); confidence > 0 only.
   const Player* nearestToBall(TeamRelation team) const;
   double selfDistanceToBall() const { return (ball_.pos - self_.pos).norm(); }
+  const BallTouch& lastBallTouch() const { return last_touch_; }
+  // A goalie catch now would be a back pass: the ball was last touched by one of us (self included).
+  bool ballLastTouchedByUs() const { return last_touch_.team == TeamRelation::Ours; }
 
  private:
   void advancePlayers();
   void updateTime(int server_time);
   void localise(const VisualObservation& see);
-  void updateBallFromSee(const SeenBall& seen, int time);
+  // Returns whether the sighting disagreed with the prediction from a recent one (the ball was moved).
+  bool updateBallFromSee(const SeenBall& seen, int time);
   void updatePlayersFromSee(const VisualObservation& see);
+  void noteBallTouches(const VisualObservation& see, bool ball_motion_changed);
   void applyReferee(const RefereeEvent& event);
   void setPlayMode(PlayMode mode);
   bool objectsMove() const;  // whether the server moves objects in the current mode
@@ -140,6 +155,7 @@ class WorldModel {
   long step_ = 0;  // sense_body count: simulator steps seen, including stoppage
   std::optional<BodySense> last_body_;
   bool see_shows_kicker_ = false;  // the see being applied shows a player kicking or tackling
+  BallTouch last_touch_;
 };
 
 }  // namespace pg

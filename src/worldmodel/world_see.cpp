@@ -25,13 +25,51 @@ void WorldModel::applySee(const VisualObservation& see) {
   localise(see);
   see_shows_kicker_ = std::any_of(see.players.begin(), see.players.end(),
                                   [](const SeenPlayer& p) { return p.kicked || p.tackling; });
+  bool ball_moved = false;
   if (see.ball) {
-    updateBallFromSee(*see.ball, see.time);
+    ball_moved = updateBallFromSee(*see.ball, see.time);
   } else if (ball_.everSeen() &&
              shouldBeVisible(self_.pos, self_.head(), self_.view_width, ball_.pos, 30.0)) {
     ball_.last_seen_cycle = see.time - static_cast<int>(kConfidenceHorizon);  // not where we thought
   }
   updatePlayersFromSee(see);
+  if (see.ball) noteBallTouches(see, ball_moved);
+}
+
+// Someone else touched the ball: a k/t-flagged player near it, the nearest player when the ball's
+// motion changed unexpectedly, or a player of one team alone at the ball (it is about to kick or has
+// just kicked; far sights are seldom and coarse, so the reach grows with the distance from us). Our
+// own kicks come from the kick counter (applyBodySense).
+void WorldModel::noteBallTouches(const VisualObservation& see, bool ball_motion_changed) {
+  const double kick_reach = self_.type.kickableArea(sp_) + 0.6;  // a kick last cycle, then one ball step
+  const double reach = kick_reach + 0.04 * (ball_.pos - self_.pos).norm();
+  const Player* flagged = nullptr;
+  const Player* nearest = nullptr;
+  const Player* nearest_theirs = nullptr;
+  double flagged_dist = kick_reach, nearest_dist = std::max(2.0, reach), theirs_dist = reach;
+  for (const Player& p : players_) {
+    if (p.last_seen_cycle != see.time || p.team == TeamRelation::Unknown) continue;
+    const double d = (p.pos - ball_.pos).norm();
+    if ((p.kicked || p.tackling) && d < flagged_dist) {
+      flagged_dist = d;
+      flagged = &p;
+    }
+    if (d < nearest_dist) {
+      nearest_dist = d;
+      nearest = &p;
+    }
+    if (p.team == TeamRelation::Theirs && d < theirs_dist) {
+      theirs_dist = d;
+      nearest_theirs = &p;
+    }
+  }
+  const bool own_kick_just_now = last_touch_.by_self && last_touch_.cycle >= see.time - 1;
+  const Player* toucher = flagged;
+  if (!toucher && ball_motion_changed && !own_kick_just_now) toucher = nearest;
+  // At the ball without a kick seen: an opponent there wins (a contested ball is no back pass).
+  if (!toucher && nearest && nearest_dist < reach) toucher = nearest_theirs ? nearest_theirs : nearest;
+  if (toucher == nullptr) return;
+  last_touch_ = {toucher->team, false, toucher->unum, see.time - 1};
 }
 
 void WorldModel::localise(const VisualObservation& see) {
@@ -52,8 +90,8 @@ void WorldModel::localise(const VisualObservation& see) {
 // can be 0.4 m off at 9 m, and for a resting ball the same error repeats. When the new sight agrees with
 // the prediction from the last one, the two are blended by their variances (a scalar Kalman step, per
 // axis alike); a sight that disagrees (someone kicked the ball) replaces the estimate.
-void WorldModel::updateBallFromSee(const SeenBall& seen, int time) {
-  if (seen.dist < 0.0) return;
+bool WorldModel::updateBallFromSee(const SeenBall& seen, int time) {
+  if (seen.dist < 0.0) return false;
   const AngleDeg head = self_.head();
   const Vec2 rel = polar(seen.dist, head + AngleDeg(seen.dir));
   const Vec2 measured = self_.pos + rel;
@@ -79,7 +117,8 @@ void WorldModel::updateBallFromSee(const SeenBall& seen, int time) {
   // DISTCHG is rounded to 2 % of the distance per cycle: a velocity change beyond that means a kick.
   const bool velocity_agrees = !seen_vel || (*seen_vel - ball_.vel).norm() < 0.03 * seen.dist + 0.1;
   // A player flagged as kicking (k) or tackling (t) in this see may have just moved the ball.
-  if (recent && innovation < gate && velocity_agrees && !see_shows_kicker_) {
+  const bool agrees = innovation < gate && velocity_agrees;
+  if (recent && agrees && !see_shows_kicker_) {
     const double gain = predicted_sigma * predicted_sigma /
                         (predicted_sigma * predicted_sigma + measure_sigma * measure_sigma);
     ball_.pos += gain * (measured - ball_.pos);
@@ -96,6 +135,7 @@ void WorldModel::updateBallFromSee(const SeenBall& seen, int time) {
   ball_.last_seen_cycle = time;
   ball_.last_seen_step = step_;
   if (!objectsMove()) ball_.vel = Vec2::Zero();
+  return recent && !agrees;
 }
 
 }  // namespace pg

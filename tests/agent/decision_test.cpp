@@ -132,6 +132,22 @@ TEST_F(DecisionTest, ShotCornersFollowTheSeed) {
   EXPECT_NE(corners(7), corners(8));
 }
 
+// A ball last touched by a teammate would be a back pass if caught: the goalie kicks it away instead,
+// or goes to it when it is not yet at its feet.
+TEST_F(DecisionTest, GoalieDoesNotCatchABackPass) {
+  Situation s = playOn(1, Vec2(-50.0, 0.0), Vec2(-49.5, 0.5));
+  s.ball_catchable = true;
+  s.ball_kickable = true;
+  s.ball_last_touched_by_us = true;
+  EXPECT_TRUE(std::holds_alternative<intent::Clear>(run(s)));
+  s.ball_kickable = false;
+  s.ball_pos = Vec2(-49.0, 0.8);
+  s.self_intercept_cycles = 1;
+  EXPECT_TRUE(std::holds_alternative<intent::InterceptBall>(run(s)));
+  s.ball_last_touched_by_us = false;
+  EXPECT_TRUE(std::holds_alternative<intent::Catch>(run(s)));
+}
+
 TEST_F(DecisionTest, GoalieCatchesThenClears) {
   Situation s = playOn(1, Vec2(-50.0, 0.0), Vec2(-49.5, 0.5));
   s.ball_catchable = true;

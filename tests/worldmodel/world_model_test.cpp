@@ -370,3 +370,97 @@ TEST(WorldModel, CloseAnonymousSightingDoesNotStealANumberedTrack) {
 
 }  // namespace
 }  // namespace pg
+
+namespace pg {
+namespace {
+
+// The back-pass knowledge: our own kick (kick counter), a k-flagged player at the ball, the nearest
+// player when the ball changes course; a restart clears it, play_on after a set play keeps it.
+TEST(WorldModel, RemembersWhoTouchedTheBallLast) {
+  WorldModel wm("Alpha");
+  wm.applyInit({false, Side::Left, 1, PlayMode::PlayOn});
+  VisualObservation see;
+  see.landmarks.push_back({0, 10.0, 0.0, 0.0, 0.0});  // self at (-10, 0), facing +x
+  see.lines.push_back({1, 62.5, 90.0});
+  BodySense b;
+  b.time = 1;
+  wm.applyBodySense(b);
+  see.time = 1;
+  see.ball = SeenBall{0.5, 0.0, 0.0, 0.0, false};
+  wm.applySee(see);
+  EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Unknown);
+  EXPECT_FALSE(wm.ballLastTouchedByUs());
+
+  // We kick: known from the counter.
+  CommandSet sent;
+  sent.body = BodyCommand::kick(100, 0);
+  wm.recordCommand(sent);
+  b.time = 2;
+  b.kick_count = 1;
+  wm.applyBodySense(b);
+  EXPECT_TRUE(wm.ballLastTouchedByUs());
+  EXPECT_TRUE(wm.lastBallTouch().by_self);
+
+  // An opponent 0.8 m from the ball, flagged k: theirs.
+  b.time = 3;
+  wm.applyBodySense(b);
+  see.time = 3;
+  see.ball = SeenBall{10.0, 0.0, 0.0, 0.0, false};  // ball at rest at (0, 0)
+  SeenPlayer opp;
+  opp.team = "Beta";
+  opp.unum = 9;
+  opp.dist = 10.8;
+  opp.dir = 0.0;
+  opp.kicked = true;
+  see.players = {opp};
+  wm.applySee(see);
+  EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Theirs);
+  EXPECT_EQ(wm.lastBallTouch().unum, 9);
+  EXPECT_FALSE(wm.ballLastTouchedByUs());
+
+  // A teammate 0.5 m from the ball when it jumps 9 m off the prediction: ours.
+  b.time = 4;
+  wm.applyBodySense(b);
+  see.time = 4;
+  see.ball = SeenBall{16.0, 30.0, 0.0, 0.0, false};  // ball at (3.86, 8)
+  SeenPlayer mate;
+  mate.team = "Alpha";
+  mate.unum = 4;
+  mate.dist = 16.5;
+  mate.dir = 30.0;
+  see.players = {mate};
+  wm.applySee(see);
+  EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Ours);
+  EXPECT_FALSE(wm.lastBallTouch().by_self);
+  EXPECT_TRUE(wm.ballLastTouchedByUs());
+
+  // A player 3 m from a ball that moves as predicted has not touched it ...
+  b.time = 5;
+  wm.applyBodySense(b);
+  see.time = 5;
+  see.ball = SeenBall{16.0, 30.0, 0.0, 0.0, false};
+  opp.dir = 30.0;
+  opp.dist = 19.0;
+  opp.kicked = false;
+  see.players = {opp};
+  wm.applySee(see);
+  EXPECT_TRUE(wm.ballLastTouchedByUs());
+  // ... one at the ball, with no teammate nearer, may have: theirs.
+  b.time = 6;
+  wm.applyBodySense(b);
+  see.time = 6;
+  see.players[0].dist = 16.6;
+  wm.applySee(see);
+  EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Theirs);
+
+  // A restart forgets it; play_on after it does not.
+  HearMessage hear;
+  hear.time = 7;
+  hear.sender = HearSender::Referee;
+  hear.referee.play_mode = PlayMode::KickInLeft;
+  wm.applyHear(hear);
+  EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Unknown);
+}
+
+}  // namespace
+}  // namespace pg
