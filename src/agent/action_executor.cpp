@@ -25,16 +25,16 @@ struct Executor {
   }
   BodyCommand operator()(const intent::Pass& p) const {
     if (p.receiver_unum > 0)
-      if (const Player* mate = wm.teammate(p.receiver_unum)) return skills::passTo(wm, *mate);
-    return skills::passToPoint(wm, p.target);
+      if (const Player* mate = wm.teammate(p.receiver_unum)) return skills::passTo(wm, *mate, settings.max_kicks);
+    return skills::passToPoint(wm, p.target, settings.max_kicks);
   }
   BodyCommand operator()(const intent::Dribble& d) const { return skills::dribble(wm, d.toward, positioning()); }
-  BodyCommand operator()(const intent::Shoot& s) const { return skills::shoot(wm, s.target); }
+  BodyCommand operator()(const intent::Shoot& s) const { return skills::shoot(wm, s.target, settings.max_kicks); }
   BodyCommand operator()(const intent::Catch&) const {
     if (auto c = skills::goalieCatch(wm)) return *c;
     return skills::intercept(wm, chase());
   }
-  BodyCommand operator()(const intent::Clear& c) const { return skills::goalieKickOut(wm, c.target); }
+  BodyCommand operator()(const intent::Clear& c) const { return skills::goalieKickOut(wm, c.target, settings.max_kicks); }
   BodyCommand operator()(const intent::GoTo& g) const {
     BodyCommand cmd = skills::dashTo(wm, g.pos, g.tolerance, g.max_power, positioning());
     return cmd.empty() ? faceBall(wm) : cmd;

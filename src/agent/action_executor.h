@@ -11,6 +11,7 @@ namespace pg {
 struct ExecutionSettings {
   double positioning_reserve = 2600.0;  // stamina kept when running to a position or dribbling
   double chase_reserve = 1500.0;        // stamina kept when going for the ball
+  int max_kicks = 3;                    // kicks a pass, shot or clearance plan may still take (1..3)
 };
 
 BodyCommand bodyCommandFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings);

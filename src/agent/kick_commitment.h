@@ -16,6 +16,9 @@ class KickCommitment {
   // The intent to keep this cycle, if a plan is running: the previous cycle kicked with it, the ball
   // is still kickable and fewer than kMaxKicks kicks were made.
   std::optional<Intent> carriedOver(long cycle_index, bool ball_kickable) const;
+  // Kicks already made by the plan that carriedOver() continues in `cycle_index` (0 for a new one): the
+  // plan of the next kick must end within the kicks left, or it would reposition the ball for ever.
+  int kicksSoFar(long cycle_index) const { return intent_ && cycle_index == cycle_index_ + 1 ? kicks_ : 0; }
   // Records the intent acted on in `cycle_index`.
   void record(long cycle_index, const Intent& intent);
 

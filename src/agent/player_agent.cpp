@@ -1,5 +1,6 @@
 #include "agent/player_agent.h"
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
@@ -203,8 +204,15 @@ void PlayerAgent::act(bool with_done) {
   context.settings.set_play_urgency_cycles = options_.set_play_urgency_cycles;
   const auto carried = kick_commitment_.carriedOver(timing_.cycleIndex(), s.ball_kickable);
   const Intent intent = carried ? *carried : decide(s, context);
+  // A continued plan must finish within the kicks left (re-planned from scratch every cycle, a
+  // three-kick plan would only ever make its first, repositioning kick).
+  execution_.max_kicks =
+      carried ? std::max(1, KickCommitment::kMaxKicks - kick_commitment_.kicksSoFar(timing_.cycleIndex())) : 3;
   kick_commitment_.record(timing_.cycleIndex(), intent);
-  const CommandSet commands = commandsFor(intent, wm_, execution_);
+  CommandSet commands = commandsFor(intent, wm_, execution_);
+  // Tell the others of every kick: the goalie must not catch a teammate's (back pass).
+  if (commands.body.kind == BodyCommand::Kind::Kick && !commands.say)
+    commands.say = std::string(kKickSay);
   wm_.recordCommand(commands);
   std::string datagram = commands.toWire();
   if (with_done) datagram += "(done)";

@@ -73,13 +73,13 @@ Vec2 leadPassTarget(const WorldModel& wm, const Player& receiver) {
   return target;
 }
 
-BodyCommand passToPoint(const WorldModel& wm, const Vec2& point) {
+BodyCommand passToPoint(const WorldModel& wm, const Vec2& point, int max_kicks) {
   const double dist = (point - wm.ball().pos).norm();
-  return kickTo(wm, point, passSpeed(dist, wm.serverParam()), 3);
+  return kickTo(wm, point, passSpeed(dist, wm.serverParam()), max_kicks);
 }
 
-BodyCommand passTo(const WorldModel& wm, const Player& receiver) {
-  return passToPoint(wm, leadPassTarget(wm, receiver));
+BodyCommand passTo(const WorldModel& wm, const Player& receiver, int max_kicks) {
+  return passToPoint(wm, leadPassTarget(wm, receiver), max_kicks);
 }
 
 BodyCommand dribble(const WorldModel& wm, const Vec2& toward, const StaminaBudget& budget) {
@@ -117,8 +117,8 @@ Vec2 shootTarget(const WorldModel& wm) {
   return Vec2(goal_x, y);
 }
 
-BodyCommand shoot(const WorldModel& wm, const Vec2& target) {
-  return kickTo(wm, target, wm.serverParam().ball_speed_max, 3);
+BodyCommand shoot(const WorldModel& wm, const Vec2& target, int max_kicks) {
+  return kickTo(wm, target, wm.serverParam().ball_speed_max, max_kicks);
 }
 
 }  // namespace pg::skills

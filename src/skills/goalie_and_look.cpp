@@ -22,8 +22,8 @@ std::optional<BodyCommand> goalieCatch(const WorldModel& wm) {
   return BodyCommand::catchBall(std::clamp(dir, sp.min_catch_angle, sp.max_catch_angle));
 }
 
-BodyCommand goalieKickOut(const WorldModel& wm, const Vec2& target) {
-  return kickTo(wm, target, wm.serverParam().ball_speed_max, 3);
+BodyCommand goalieKickOut(const WorldModel& wm, const Vec2& target, int max_kicks) {
+  return kickTo(wm, target, wm.serverParam().ball_speed_max, max_kicks);
 }
 
 LookCommands lookAtBallAndPlay(const WorldModel& wm, const BodyCommand& body_this_cycle) {

@@ -44,13 +44,14 @@ double passSpeed(double distance, const ServerParam& sp, double arrival_speed = 
 // Where to play a pass to a (possibly moving) receiver: its position in the cycles the ball needs,
 // moved a little forward (towards +x) when no opponent is near that point.
 Vec2 leadPassTarget(const WorldModel& wm, const Player& receiver);
-BodyCommand passTo(const WorldModel& wm, const Player& receiver);
-BodyCommand passToPoint(const WorldModel& wm, const Vec2& point);
+// max_kicks: the kicks the plan may take from now (a plan continued from the last cycle has fewer left).
+BodyCommand passTo(const WorldModel& wm, const Player& receiver, int max_kicks = 3);
+BodyCommand passToPoint(const WorldModel& wm, const Vec2& point, int max_kicks = 3);
 // Kick the ball a short way ahead towards `toward`, bent away from the nearest opponent; when the
 // ball is not kickable, go after it.
 BodyCommand dribble(const WorldModel& wm, const Vec2& toward, const StaminaBudget& budget = {});
 // Shoot at `target` with the highest speed the kick planner reaches.
-BodyCommand shoot(const WorldModel& wm, const Vec2& target);
+BodyCommand shoot(const WorldModel& wm, const Vec2& target, int max_kicks = 3);
 // Best point in the opponent goal mouth: the one farthest from their goalie (or from the nearest opponent).
 Vec2 shootTarget(const WorldModel& wm);
 
@@ -58,7 +59,7 @@ Vec2 shootTarget(const WorldModel& wm);
 // A catch command if the ball is catchable now (goalie, play on, ball in our penalty area and reach).
 std::optional<BodyCommand> goalieCatch(const WorldModel& wm);
 // After a catch: kick the ball out towards `target` at full speed.
-BodyCommand goalieKickOut(const WorldModel& wm, const Vec2& target);
+BodyCommand goalieKickOut(const WorldModel& wm, const Vec2& target, int max_kicks = 3);
 
 // ---- looking ----
 // Turn on the spot to find the ball when its confidence is low.

@@ -92,9 +92,21 @@ const PlayerType& WorldModel::playerType(int id) const {
 
 void WorldModel::applyHear(const HearMessage& hear) {
   switch (hear.sender) {
-    case HearSender::Referee: applyReferee(hear.referee); break;
+    case HearSender::Referee:
+      // Referee messages come before the cycle's sense_body: their own time dates the restart.
+      if (hear.referee.play_mode && *hear.referee.play_mode != PlayMode::PlayOn && *hear.referee.play_mode != play_mode_)
+        restart_cycle_ = std::max(restart_cycle_, hear.time);
+      applyReferee(hear.referee);
+      break;
     case HearSender::Teammate:
       if (!hear.partial) last_teammate_message_ = hear;
+      // A say is heard in the cycle after it was sent, with the kick it came with.
+      if (!hear.partial && hear.text == kKickSay && hear.time - 1 >= restart_cycle_)
+        last_touch_ = {TeamRelation::Ours, false, hear.unum, hear.time - 1, true};
+      break;
+    case HearSender::Opponent:
+      if (!hear.partial && hear.text == kKickSay && hear.time - 1 >= restart_cycle_)
+        last_touch_ = {TeamRelation::Theirs, false, 0, hear.time - 1, true};
       break;
     default: break;
   }
@@ -109,7 +121,11 @@ void WorldModel::applyReferee(const RefereeEvent& event) {
 
 void WorldModel::setPlayMode(PlayMode mode) {
   // A restart: nobody has touched the ball since (play_on keeps the set play taker's kick).
-  if (mode != play_mode_ && mode != PlayMode::PlayOn) last_touch_ = {};
+  // A kick heard of later but made before the restart does not count.
+  if (mode != play_mode_ && mode != PlayMode::PlayOn) {
+    last_touch_ = {};
+    restart_cycle_ = std::max(restart_cycle_, time_.cycle);
+  }
   play_mode_ = mode;
   // The referee puts the ball on the centre spot for every kick-off: known without seeing it.
   if (mode == PlayMode::BeforeKickOff || mode == PlayMode::KickOffLeft || mode == PlayMode::KickOffRight) {

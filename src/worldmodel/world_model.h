@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/geom/side.h"
@@ -45,6 +46,10 @@ struct BallRace {
   bool ourBall() const;
 };
 
+// What a player says in the cycle it kicks, so that others (above all the goalie, for the back-pass
+// rule) learn of kicks they could not see.
+inline constexpr std::string_view kKickSay = "k";
+
 // Who touched (kicked or tackled) the ball last, as far as this player can tell: its own kicks from
 // its kick counter, others' from the k/t flags of a see near the ball, or, when the ball's motion
 // changed in a see, the nearest player to it. Reset when the play mode changes (the referee's restart).
@@ -53,6 +58,7 @@ struct BallTouch {
   bool by_self = false;
   int unum = 0;                               // 0 when not known
   int cycle = kNeverSeen;
+  bool heard = false;                         // from a kicker's say (exact, unlike a far sight)
 };
 
 class WorldModel {
@@ -156,6 +162,7 @@ class WorldModel {
   std::optional<BodySense> last_body_;
   bool see_shows_kicker_ = false;  // the see being applied shows a player kicking or tackling
   BallTouch last_touch_;
+  int restart_cycle_ = kNeverSeen;  // cycle of the last restart (play mode other than play_on)
 };
 
 }  // namespace pg

@@ -69,6 +69,9 @@ void WorldModel::noteBallTouches(const VisualObservation& see, bool ball_motion_
   // At the ball without a kick seen: an opponent there wins (a contested ball is no back pass).
   if (!toucher && nearest && nearest_dist < reach) toucher = nearest_theirs ? nearest_theirs : nearest;
   if (toucher == nullptr) return;
+  // Our own kick and a kick heard of are exact; only a flagged kicker seen since overrides them.
+  const bool exact = last_touch_.heard || last_touch_.by_self;
+  if (toucher != flagged && exact && last_touch_.cycle >= see.time - 3) return;
   last_touch_ = {toucher->team, false, toucher->unum, see.time - 1};
 }
 

@@ -42,7 +42,7 @@ void WorldModel::applyBodySense(const BodySense& body) {
   const bool neck_turned = last_sent_valid_ && last_sent_.turn_neck && body.turn_neck_count > before.turn_neck;
 
   if ((kicked || body.tackle_count > before.tackle) && !first)
-    last_touch_ = {TeamRelation::Ours, true, self_.unum, body.time - 1};
+    last_touch_ = {TeamRelation::Ours, true, self_.unum, body.time - 1, false};
   // Ball first: our kick acts on the relative position before the step.
   if (kicked && !first) {
     const Vec2 accel = kickAcceleration(ball_.rel_pos, self_.body, cmd.power, cmd.dir, self_.type, sp_);

@@ -453,12 +453,39 @@ TEST(WorldModel, RemembersWhoTouchedTheBallLast) {
   wm.applySee(see);
   EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Theirs);
 
+  // A teammate's kick say (heard the cycle after the kick) is believed over sights near the ball.
+  HearMessage said;
+  said.time = 7;
+  said.sender = HearSender::Teammate;
+  said.unum = 5;
+  said.text = std::string(kKickSay);
+  wm.applyHear(said);
+  EXPECT_TRUE(wm.ballLastTouchedByUs());
+  EXPECT_TRUE(wm.lastBallTouch().heard);
+  EXPECT_EQ(wm.lastBallTouch().unum, 5);
+  EXPECT_EQ(wm.lastBallTouch().cycle, 6);
+  b.time = 7;
+  wm.applyBodySense(b);
+  see.time = 7;
+  wm.applySee(see);  // the unflagged opponent still next to the ball
+  EXPECT_TRUE(wm.ballLastTouchedByUs());
+  // An opponent's say: theirs.
+  said.time = 8;
+  said.sender = HearSender::Opponent;
+  wm.applyHear(said);
+  EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Theirs);
+
   // A restart forgets it; play_on after it does not.
   HearMessage hear;
-  hear.time = 7;
+  hear.time = 9;
   hear.sender = HearSender::Referee;
   hear.referee.play_mode = PlayMode::KickInLeft;
   wm.applyHear(hear);
+  EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Unknown);
+  // A say about a kick before the restart, heard after it, does not count.
+  said.time = 9;
+  said.sender = HearSender::Teammate;
+  wm.applyHear(said);
   EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Unknown);
 }
 
