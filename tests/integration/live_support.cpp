@@ -5,8 +5,12 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -38,14 +42,41 @@ TempDir::~TempDir() {
 
 // ---------------------------------------------------------------- ChildProcess
 
+namespace {
+
+// Our environment with `overrides` replacing or adding variables, as "NAME=VALUE" strings.
+std::vector<std::string> environmentWith(const Environment& overrides) {
+  std::vector<std::string> entries;
+  for (char** e = environ; e && *e; ++e) {
+    const std::string entry = *e;
+    const bool replaced = std::any_of(overrides.begin(), overrides.end(), [&](const auto& o) {
+      return entry.rfind(o.first + "=", 0) == 0;
+    });
+    if (!replaced) entries.push_back(entry);
+  }
+  for (const auto& [name, value] : overrides) entries.push_back(name + "=" + value);
+  return entries;
+}
+
+std::vector<char*> pointersTo(const std::vector<std::string>& strings) {
+  std::vector<char*> pointers;
+  for (const std::string& s : strings) pointers.push_back(const_cast<char*>(s.c_str()));
+  pointers.push_back(nullptr);
+  return pointers;
+}
+
+}  // namespace
+
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& stderr_file,
                            const std::optional<std::filesystem::path>& stdout_file,
-                           const std::optional<std::filesystem::path>& working_dir) {
+                           const std::optional<std::filesystem::path>& working_dir,
+                           const Environment& environment) {
   int pipe_fds[2] = {-1, -1};
   if (!stdout_file && pipe(pipe_fds) != 0) throw std::runtime_error("pipe failed");
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
+  // Built before fork(): the child only calls async-signal-safe functions.
+  std::vector<char*> args = pointersTo(argv);
+  const std::vector<std::string> env_entries = environmentWith(environment);
+  std::vector<char*> env = pointersTo(env_entries);
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
@@ -60,7 +91,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::file
       close(pipe_fds[1]);
     }
     if (working_dir && chdir(working_dir->c_str()) != 0) _exit(126);
-    execv(args[0], args.data());
+    execve(args[0], args.data(), env.data());
     _exit(127);
   }
   if (!stdout_file) {
@@ -123,8 +154,50 @@ std::string binary(const std::string& name) { return std::string(PASSGRAD_BIN_DI
 
 // ---------------------------------------------------------------- ServerProcess
 
+namespace {
+
+// True if nothing on this host holds UDP `port` (on any interface).
+bool udpPortFree(int port) {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_ANY);
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  const bool free = bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0;
+  close(fd);
+  return free;
+}
+
+// The first port P from 16000 up with P, P+1 and P+2 free (player, trainer, online coach).
+int freePortTriple() {
+  for (int port = 16000; port < 60000; port += 3)
+    if (udpPortFree(port) && udpPortFree(port + 1) && udpPortFree(port + 2)) return port;
+  throw std::runtime_error("no three free UDP ports for the external server");
+}
+
+// The server's seed: PASSGRAD_LIVE_SEED if set (to see the noise spread of our server), else fixed.
+std::string liveSeed() {
+  const char* seed = std::getenv("PASSGRAD_LIVE_SEED");
+  return seed && *seed ? std::string(seed) : std::string("20261212");
+}
+
+}  // namespace
+
+std::optional<std::string> externalServer() {
+  const char* path = std::getenv("PASSGRAD_LIVE_SERVER");
+  if (!path || !*path) return std::nullopt;
+  return std::string(path);
+}
+
 ServerProcess::ServerProcess(const std::filesystem::path& dir, bool synch, std::vector<std::string> extra)
     : dir_(dir) {
+  if (const auto path = externalServer()) startExternal(*path, synch, extra);
+  else startOurs(synch, extra);
+}
+
+void ServerProcess::startOurs(bool synch, const std::vector<std::string>& extra) {
+  const std::filesystem::path& dir = dir_;
   std::vector<std::string> argv = {binary("soccer_server"),
                                    "server::port=0",
                                    "server::coach_port=0",
@@ -138,7 +211,7 @@ ServerProcess::ServerProcess(const std::filesystem::path& dir, bool synch, std::
                                    "--pregame-pause-ms",
                                    "2",
                                    "--seed",
-                                   "20261212"};
+                                   liveSeed()};
   argv.insert(argv.end(), extra.begin(), extra.end());
   process_ = std::make_unique<ChildProcess>(argv, dir / "server.err");
   // "soccer_server: players on 127.0.0.1:PORT, trainer on PORT, ..."
@@ -156,6 +229,39 @@ ServerProcess::ServerProcess(const std::filesystem::path& dir, bool synch, std::
   }
   if (player_port_ == 0 || trainer_port_ == 0)
     throw std::runtime_error("soccer_server did not report its ports (see " + (dir / "server.err").string() + ")");
+}
+
+void ServerProcess::startExternal(const std::string& path, bool synch, const std::vector<std::string>& extra) {
+  external_ = true;
+  const std::filesystem::path& dir = dir_;
+  const int port = freePortTriple();
+  const std::filesystem::path conf_dir = dir / "rcss-conf";
+  std::filesystem::create_directories(conf_dir);
+  std::vector<std::string> argv = {path,
+                                   "server::port=" + std::to_string(port),
+                                   "server::coach_port=" + std::to_string(port + 1),
+                                   "server::olcoach_port=" + std::to_string(port + 2),
+                                   std::string("server::synch_mode=") + (synch ? "true" : "false"),
+                                   "server::coach_w_referee=true",
+                                   "server::game_logging=true",
+                                   "server::game_log_dir=" + dir.string(),
+                                   "server::text_logging=true",
+                                   "server::text_log_dir=" + dir.string(),
+                                   "player::random_seed=" + liveSeed()};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  process_ = std::make_unique<ChildProcess>(argv, dir / "server.err", dir / "server.out", std::nullopt,
+                                            Environment{{"RCSS_CONF_DIR", conf_dir.string()}});
+  // rcssserver prints no ports (and buffers its stdout): it is ready once it holds all three.
+  const auto until = Clock::now() + 10s;
+  bool ready = false;
+  while (!ready && Clock::now() < until && process_->running()) {
+    ready = !udpPortFree(port) && !udpPortFree(port + 1) && !udpPortFree(port + 2);
+    if (!ready) std::this_thread::sleep_for(20ms);
+  }
+  if (!ready)
+    throw std::runtime_error(path + " did not start (see " + (dir / "server.err").string() + ")");
+  player_port_ = port;
+  trainer_port_ = port + 1;
 }
 
 std::optional<std::filesystem::path> ServerProcess::logFile(const std::string& extension) const {
@@ -223,6 +329,8 @@ Trainer::Trainer(int port) {
   }
   if (!connected_) throw std::runtime_error("no (init ok) from the trainer port");
   udp_.send("(eye on)");
+  // rcssserver sends a trainer the referee's messages only once its ear is on (off after init).
+  udp_.send("(ear on)");
 }
 
 const PlayerType& Trainer::playerType(int id) const {
@@ -243,10 +351,13 @@ void Trainer::handle(const std::string& datagram, const Script& script, bool& st
       for (const std::string& command : script(frames_, stop)) udp_.send(command);
     udp_.send("(done)");
   } else if (datagram.rfind("(hear ", 0) == 0) {
+    // rcssserver 19 tells a trainer "(hear referee TIME MSG)"; players and our server say
+    // "(hear TIME referee MSG)". Both are read.
     std::istringstream words(datagram.substr(6));
     int time = 0;
     std::string who, what;
-    words >> time >> who >> what;
+    if (datagram.rfind("(hear referee ", 0) == 0) words >> who >> time >> what;
+    else words >> time >> who >> what;
     if (who == "referee") {
       while (!what.empty() && what.back() == ')') what.pop_back();
       referee_.emplace_back(time, what);

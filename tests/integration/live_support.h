@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/geom/side.h"
@@ -33,12 +34,16 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// Environment variables a child gets on top of ours (name, value).
+using Environment = std::vector<std::pair<std::string, std::string>>;
+
 // A child process; stdout goes to a pipe (readable line by line) or a file, stderr to a file.
 class ChildProcess {
  public:
   ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& stderr_file,
                const std::optional<std::filesystem::path>& stdout_file = std::nullopt,
-               const std::optional<std::filesystem::path>& working_dir = std::nullopt);
+               const std::optional<std::filesystem::path>& working_dir = std::nullopt,
+               const Environment& environment = {});
   ~ChildProcess();  // SIGTERM, then SIGKILL after a grace period
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -58,10 +63,19 @@ class ChildProcess {
 
 std::string binary(const std::string& name);  // PASSGRAD_BIN_DIR/name
 
-// soccer_server on ephemeral ports, logging into `dir`, noise on (the defaults), trainer allowed.
+// The server binary the live tests run against: PASSGRAD_LIVE_SERVER if set (e.g. a real rcssserver),
+// else nullopt (the project's soccer_server).
+std::optional<std::string> externalServer();
+
+// The server under test, logging into `dir`, noise on (the defaults), trainer allowed with the
+// referee kept. Ours runs on ephemeral ports it reports on stdout. An external rcssserver
+// (PASSGRAD_LIVE_SERVER) binds every interface on fixed ports: it gets the first free triple found
+// from 16000 up (run the tests inside `unshare -n`), player::random_seed instead of --seed, and
+// RCSS_CONF_DIR inside `dir` so that it never writes ~/.rcssserver.
 class ServerProcess {
  public:
   ServerProcess(const std::filesystem::path& dir, bool synch, std::vector<std::string> extra = {});
+  bool external() const { return external_; }
   int playerPort() const { return player_port_; }
   int trainerPort() const { return trainer_port_; }
   // Ends the server (SIGTERM: it closes and renames its logs); returns the exit status.
@@ -70,7 +84,11 @@ class ServerProcess {
   std::optional<std::filesystem::path> logFile(const std::string& extension) const;
 
  private:
+  void startOurs(bool synch, const std::vector<std::string>& extra);
+  void startExternal(const std::string& path, bool synch, const std::vector<std::string>& extra);
+
   std::filesystem::path dir_;
+  bool external_ = false;
   std::unique_ptr<ChildProcess> process_;
   int player_port_ = 0;
   int trainer_port_ = 0;
@@ -98,7 +116,7 @@ struct TruthFrame {
 
 std::optional<TruthFrame> parseSeeGlobal(const std::string& text);
 
-// The trainer: connects with eye on and drives the game. In synch mode it answers every (think) with
+// The trainer: connects with eye and ear on and drives the game. In synch mode it answers every (think) with
 // the script's commands and (done) (the server waits for it), in real time it sends the script's
 // commands after every see_global.
 class Trainer {
