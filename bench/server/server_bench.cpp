@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> args = {"server::port=0", "server::coach_port=0", "server::olcoach_port=0",
                                    "server::synch_mode=true", "server::auto_mode=true",
                                    "server::half_time=" + std::to_string(half_seconds), "server::nr_extra_halfs=0",
+                                   "server::penalty_shoot_outs=false",
                                    "server::kick_off_wait=1", "server::game_over_wait=1", "server::connect_wait=100000",
                                    "server::game_log_dir=" + log_dir.string(), "server::text_log_dir=" + log_dir.string(),
                                    std::string("server::game_logging=") + (logs ? "true" : "false"),

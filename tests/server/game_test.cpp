@@ -43,7 +43,8 @@ struct GameRun {
 GameRun playGame(const std::filesystem::path& dir, std::uint64_t seed) {
   std::filesystem::create_directories(dir);
   TestServer server({"server::synch_mode=true", "server::auto_mode=true", "server::half_time=10",
-                     "server::nr_extra_halfs=0", "server::kick_off_wait=5", "server::connect_wait=1000",
+                     "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false", "server::kick_off_wait=5",
+                     "server::connect_wait=1000",
                      "server::game_over_wait=3", "server::game_logging=true", "server::game_log_dated=false",
                      "server::game_log_dir=" + dir.string(), "--seed", std::to_string(seed), "--pregame-pause-ms",
                      "100"});
@@ -112,6 +113,44 @@ TEST_F(GameTest, SameSeedAndSameClientsGiveTheSameGameLog) {
   for (std::size_t i = 0; i < la.size(); ++i) ASSERT_EQ(la[i], lb[i]) << "line " << i + 1;
   const GameRun c = playGame(root_ / "c", 6);
   EXPECT_NE(linesWithoutMessages(c.rcg_path), la) << "a different seed should give a different game";
+}
+
+// A drawn game with penalty_shoot_outs on: the clients only (move) and (done), so every penalty is
+// missed after pen_ready_wait; with one regular kick each and no extra kicks the shoot-out ends with
+// penalty_draw after three kicks (rcssserver stops when more than 2 * (nr + extra) were taken).
+TEST_F(GameTest, DrawnGameGoesToPenaltiesWithTheirScoreInTheLogAndItsName) {
+  const auto dir = root_ / "pen";
+  std::filesystem::create_directories(dir);
+  TestServer server({"server::synch_mode=true", "server::auto_mode=true", "server::half_time=2",
+                     "server::nr_extra_halfs=0", "server::penalty_shoot_outs=true", "server::pen_nr_kicks=1",
+                     "server::pen_max_extra_kicks=0", "server::pen_setup_wait=5", "server::pen_ready_wait=3",
+                     "server::kick_off_wait=2", "server::connect_wait=1000", "server::game_over_wait=2",
+                     "server::game_logging=true", "server::game_log_dated=false", "server::game_log_dir=" + dir.string(),
+                     "--seed", "3", "--pregame-pause-ms", "100"});
+  ScriptedPlayers players;
+  if (auto e = players.connect(server.port(), "Alpha", 11)) ADD_FAILURE() << *e;
+  if (auto e = players.connect(server.port(), "Beta", 11)) ADD_FAILURE() << *e;
+  players.serve([&](const ScriptedPlayer& p, int think) { return think == 0 ? "(move " + std::to_string(-5 - 3 * p.unum) + " 0)" : std::string(); },
+                400ms);
+  server.join();
+  EXPECT_EQ(server.exitCode(), 0);
+  EXPECT_NE(server.out().find("RESULT Alpha 0 0 Beta"), std::string::npos) << server.out();
+  const std::string path = server.app().finalGameLog();
+  EXPECT_EQ(std::filesystem::path(path).filename().string(), "Alpha_0_0-vs-Beta_0_0.rcg");
+  std::ifstream in(path);
+  std::vector<std::string> modes, teams;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("(playmode ", 0) == 0) modes.push_back(line.substr(line.find(' ', 10) + 1));
+    if (line.rfind("(team ", 0) == 0) teams.push_back(line);
+  }
+  for (const char* m : {"penalty_setup_l)", "penalty_ready_l)", "penalty_miss_l)", "penalty_setup_r)", "penalty_miss_r)"})
+    EXPECT_NE(std::find(modes.begin(), modes.end(), m), modes.end()) << m;
+  ASSERT_FALSE(modes.empty());
+  EXPECT_EQ(modes.back(), "time_over)");
+  ASSERT_FALSE(teams.empty());
+  // (team T L R 0 0 PEN_SCORE_L PEN_MISS_L PEN_SCORE_R PEN_MISS_R): three misses, two by the first kicker.
+  const std::string& last = teams.back();
+  EXPECT_TRUE(last.ends_with(" 0 0 0 2 0 1)") || last.ends_with(" 0 0 0 1 0 2)")) << last;
 }
 
 }  // namespace

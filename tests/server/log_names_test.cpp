@@ -35,6 +35,22 @@ TEST(LogNames, FollowRcssserversRules) {
   EXPECT_EQ(withSlash("logs"), "logs/");
 }
 
+// rcssserver's Logger: after a drawn game in which both teams took penalties each team's part gets
+// "_PENALTYGOALS", plus 'w' for the winner of pen_random_winner's coin toss.
+TEST(LogNames, PenaltyShootOutsAddThePenaltyGoals) {
+  GameState g = game("A", "B", 1, 1);
+  g.penalty_score = {4, 3};
+  g.penalty_miss = {1, 2};
+  EXPECT_EQ(teamNameScore(g), "A_1_4-vs-B_1_3");
+  g.penalty_score = {3, 3};
+  g.penalty_miss = {8, 8};
+  g.penalty_winner = Side::Right;
+  EXPECT_EQ(teamNameScore(g), "A_1_3-vs-B_1_3w");
+  g.penalty_miss = {0, 8};
+  g.penalty_score = {0, 0};
+  EXPECT_EQ(teamNameScore(g), "A_1-vs-B_1") << "only when both teams took penalties";
+}
+
 TEST(AutoMode, KicksOffAfterTheWaitsAndEndsAfterGameOverWait) {
   ServerParam sp;
   sp.auto_mode = true;

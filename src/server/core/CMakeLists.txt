@@ -20,6 +20,7 @@ add_library(server_core
   referee/touch_rule.cpp
   referee/catch_rule.cpp
   referee/foul_rule.cpp
+  referee/penalty_rule.cpp
 )
 target_include_directories(server_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(server_core PUBLIC common PRIVATE passgrad_warnings)

@@ -149,7 +149,9 @@ void CommandExecutor::goalieCatch(double dir) {
   p.slots.body_done = true;
   p.flags.catch_ = true;
   dir = std::clamp(std::clamp(dir, sp().min_catch_angle, sp().max_catch_angle), sp().minmoment, sp().maxmoment);
-  if (!p.goalie || p.catch_ban > 0 || sim_.state_.game.play_mode != PlayMode::PlayOn) {
+  // The keeper may catch in play_on and during a penalty shoot-out.
+  const bool shoot_out = isPenaltyShootOutMode(sim_.state_.game.play_mode);
+  if (!p.goalie || p.catch_ban > 0 || (sim_.state_.game.play_mode != PlayMode::PlayOn && !shoot_out)) {
     p.flags.catch_fault = true;
     return;
   }
@@ -178,7 +180,7 @@ void CommandExecutor::goalieCatch(double dir) {
     p.pos += to_ball;
     p.body = directionOf(to_ball).degrees();
     p.vel.setZero();
-    sim_.announce(std::string("goalie_catch_ball_") + sideChar(id_.side));
+    if (!shoot_out) sim_.announce(std::string("goalie_catch_ball_") + sideChar(id_.side));
     sim_.collisions();
     sim_.referees().ballTouched(id_);
     sim_.referees().ballCaught(id_);

@@ -19,8 +19,6 @@ std::uint32_t derivedTypeSeed(std::uint64_t seed) {
 
 Simulation::Simulation(ServerParam sp, PlayerParam pp, std::uint64_t seed, bool noise)
     : sp_(std::move(sp)), pp_(std::move(pp)), noise_(noise), rng_(seed) {
-  // Penalty shoot-outs are not implemented; say so in the parameters we announce.
-  sp_.penalty_shoot_outs = false;
   if (pp_.random_seed < 0) pp_.random_seed = static_cast<int>(derivedTypeSeed(seed));
   types_ = generatePlayerTypes(sp_, pp_, static_cast<std::uint32_t>(pp_.random_seed));
   for (int i = 0; i < kMaxPlayers; ++i) {

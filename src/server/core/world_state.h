@@ -142,6 +142,7 @@ struct GameState {
   std::array<int, 2> score{0, 0};
   std::array<int, 2> penalty_score{0, 0};
   std::array<int, 2> penalty_miss{0, 0};
+  std::optional<Side> penalty_winner;  // only from pen_random_winner's coin toss (the log name's 'w')
   PlayMode play_mode = PlayMode::BeforeKickOff;
   int time = 0;
   int stoppage = 0;       // cycles since `time` last changed (spec 2.4)

@@ -3,6 +3,10 @@
 namespace pg::server {
 
 std::string teamNameScore(const GameState& game) {
+  // rcssserver adds "_PENALTIES[w]" per team after a drawn game in which both teams took penalties
+  // ('w' marks the winner of pen_random_winner's coin toss).
+  const auto taken = [&](std::size_t s) { return game.penalty_score[s] + game.penalty_miss[s]; };
+  const bool penalties = game.score[0] == game.score[1] && taken(0) > 0 && taken(1) > 0;
   std::string out;
   for (int side = 0; side < 2; ++side) {
     if (side == 1) out += "-vs-";
@@ -13,6 +17,11 @@ std::string teamNameScore(const GameState& game) {
       out += name;
       out += '_';
       out += std::to_string(game.score[static_cast<std::size_t>(side)]);
+      if (penalties) {
+        out += '_';
+        out += std::to_string(game.penalty_score[static_cast<std::size_t>(side)]);
+        if (game.penalty_winner && sideIndex(*game.penalty_winner) == side) out += 'w';
+      }
     }
   }
   return out;

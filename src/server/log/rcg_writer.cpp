@@ -66,23 +66,28 @@ void RcgWriter::recordStep(const WorldState& world) {
   }
   if (!last_team_ || last_team_->team_names != g.team_names || last_team_->score != g.score ||
       last_team_->penalty_score != g.penalty_score || last_team_->penalty_miss != g.penalty_miss) {
-    line_.clear();
-    line_.put("(team ").putInt(g.time);
-    for (int s = 0; s < 2; ++s) {
-      const std::string& name = g.team_names[static_cast<std::size_t>(s)];
-      line_.put(' ').put(name.empty() ? std::string_view("null") : std::string_view(name));
-    }
-    line_.spaceInt(g.score[0]).spaceInt(g.score[1]);
-    if (g.penalty_score[0] + g.penalty_score[1] + g.penalty_miss[0] + g.penalty_miss[1] > 0)
-      line_.spaceInt(g.penalty_score[0]).spaceInt(g.penalty_miss[0]).spaceInt(g.penalty_score[1]).spaceInt(g.penalty_miss[1]);
-    line_.put(')');
-    writeLine(line_.view());
+    writeTeamLine(g);
     last_team_ = g;
   }
   line_.clear();
   formatShow(frameFromWorld(world, sp_), sp_.game_log_version == 5 ? 5 : 6, line_);
   writeLine(line_.view());
   if (g.play_mode == PlayMode::TimeOver) time_over_written_ = true;
+}
+
+// (team T LEFT RIGHT SL SR [PEN_SCORE_L PEN_MISS_L PEN_SCORE_R PEN_MISS_R]) once penalties were taken.
+void RcgWriter::writeTeamLine(const GameState& g) {
+  line_.clear();
+  line_.put("(team ").putInt(g.time);
+  for (int s = 0; s < 2; ++s) {
+    const std::string& name = g.team_names[static_cast<std::size_t>(s)];
+    line_.put(' ').put(name.empty() ? std::string_view("null") : std::string_view(name));
+  }
+  line_.spaceInt(g.score[0]).spaceInt(g.score[1]);
+  if (g.penalty_score[0] + g.penalty_score[1] + g.penalty_miss[0] + g.penalty_miss[1] > 0)
+    line_.spaceInt(g.penalty_score[0]).spaceInt(g.penalty_miss[0]).spaceInt(g.penalty_score[1]).spaceInt(g.penalty_miss[1]);
+  line_.put(')');
+  writeLine(line_.view());
 }
 
 void RcgWriter::recordMessage(int time, int board, const std::string& text) {
@@ -96,14 +101,7 @@ std::string RcgWriter::finish(const WorldState& world) {
   const GameState& g = world.game;
   recordMessage(g.time, 1, "(result " + formatLocalTime("%Y%m%d%H%M", start_) + " " + teamNameScore(g) + ")");
   last_team_.reset();
-  line_.clear();
-  line_.put("(team ").putInt(g.time);
-  for (int s = 0; s < 2; ++s) {
-    const std::string& name = g.team_names[static_cast<std::size_t>(s)];
-    line_.put(' ').put(name.empty() ? std::string_view("null") : std::string_view(name));
-  }
-  line_.spaceInt(g.score[0]).spaceInt(g.score[1]).put(')');
-  writeLine(line_.view());
+  writeTeamLine(g);
   std::fclose(file_);
   file_ = nullptr;
   const std::string from = naming_.runningPath();

@@ -40,6 +40,7 @@ class RcgWriter {
 
  private:
   void writeLine(std::string_view text);
+  void writeTeamLine(const GameState& game);
 
   const ServerParam& sp_;
   std::time_t start_;

@@ -15,4 +15,5 @@ passgrad_add_test(server_core_tests
     robustness_test.cpp
     session_replay_test.cpp
     trainer_commands_test.cpp
+    penalty_test.cpp
   LIBS server_core)

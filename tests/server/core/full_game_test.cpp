@@ -28,6 +28,7 @@ std::string chaserCommand(const Simulation& sim, const PlayerState& p) {
 TEST(FullGame, TwentyTwoChasersPlayTwoHalvesToTimeOver) {
   ServerParam sp;
   sp.nr_extra_halfs = 0;
+  sp.penalty_shoot_outs = false;
   Simulation sim(sp, PlayerParam{}, 2026, /*noise=*/true);
   for (Side side : {Side::Left, Side::Right})
     for (int i = 0; i < kTeamSize; ++i) ASSERT_TRUE(sim.connect(side == Side::Left ? "Alpha" : "Beta", i == 0, 19).ok());

@@ -315,6 +315,7 @@ TEST(BallStuckRule, BallThatDoesNotLeaveThreeMetresIsDropped) {
 TEST(TimeRule, HalfTimeThenTimeUpWithoutExtraTime) {
   ServerParam sp;
   sp.half_time = 3;  // 30 cycles per half
+  sp.penalty_shoot_outs = false;  // a draw ends the game
   Game g(2, 2, sp);
   g.sim->startKickOff();
   g.at(kL2, 5, 5);  // in the wrong half at half time
@@ -339,6 +340,7 @@ TEST(TimeRule, DrawWithExtraHalvesIsExtended) {
   ServerParam sp;
   sp.half_time = 3;
   sp.extra_half_time = 2;  // 20 cycles
+  sp.penalty_shoot_outs = false;
   auto sim = std::make_unique<Simulation>(sp, fixturePlayerParams(false), 7, false);
   sim->connect("Alpha", false, 19);
   sim->connect("Beta", false, 19);

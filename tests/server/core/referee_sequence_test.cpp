@@ -65,6 +65,7 @@ class Scenario {
     ServerParam sp;
     sp.half_time = 110;
     sp.nr_extra_halfs = 0;
+    sp.penalty_shoot_outs = false;  // as in the recording
     sim_ = std::make_unique<Simulation>(sp, fixturePlayerParams(false), 11, /*noise=*/false);
     sim_->connect("Alpha", false, 19);
     sim_->connect("Beta", false, 19);

@@ -13,7 +13,7 @@
 namespace pg::server {
 
 std::unique_ptr<Referees> makeReferees(Simulation& sim) {
-  auto refs = std::make_unique<Referees>();
+  auto refs = std::make_unique<Referees>(sim.state());
   // server::coach=1 hands refereeing to the trainer: no automatic rules at all.
   if (sim.serverParam().coach) return refs;
   refs->add(std::make_unique<TimeRule>(sim));
@@ -24,6 +24,7 @@ std::unique_ptr<Referees> makeReferees(Simulation& sim) {
   refs->add(std::make_unique<TouchRule>(sim));
   refs->add(std::make_unique<CatchRule>(sim));
   refs->add(std::make_unique<FoulRule>(sim));
+  refs->add(std::make_unique<PenaltyRule>(sim));
   return refs;
 }
 

@@ -16,6 +16,9 @@ class RefereeRule {
   RefereeRule(const RefereeRule&) = delete;
   RefereeRule& operator=(const RefereeRule&) = delete;
 
+  // During a penalty shoot-out only the rules that say so are consulted (rcssserver's other
+  // referees return at once in the penalty modes); play-mode changes still reach every rule.
+  virtual bool activeInPenaltyShootOut() const { return false; }
   virtual void analyse() {}
   virtual void kickTaken(PlayerId /*kicker*/, double /*accel*/) {}
   virtual void failedKickTaken(PlayerId /*kicker*/) {}

@@ -40,6 +40,7 @@ void TimeRule::analyse() {
   const bool drawn = g.score[0] == g.score[1];
 
   if (g.time >= maximum_time) {
+    if (sp.penalty_shoot_outs && drawn) return;  // the PenaltyRule takes over
     endGame("time_up");
     return;
   }

@@ -1,8 +1,8 @@
 #pragma once
 // Half time, extra time and the end of the game (spec 9.1): at half_time cycles `half_time` and a
 // new before_kick_off; at half_time*nr_normal_halfs `time_up` unless the game is drawn and extra
-// halves are configured (`time_extended`). Penalty shoot-outs are not implemented (the Simulation
-// forces penalty_shoot_outs off), so a draw after the last extra half also ends with time_up.
+// halves are configured (`time_extended`). A draw at the end with penalty_shoot_outs on is left to
+// the PenaltyRule (the clock keeps running through the shoot-out).
 #include "server/core/referee/rule.h"
 
 namespace pg::server {
@@ -10,6 +10,7 @@ namespace pg::server {
 class TimeRule : public RefereeRule {
  public:
   using RefereeRule::RefereeRule;
+  bool activeInPenaltyShootOut() const override { return true; }
   void analyse() override;
 
  private:
