@@ -31,7 +31,7 @@ struct PlayerOptions {
   double init_timeout_s = 3.0;        // wait for the init reply before sending init again
   int init_attempts = 3;
   double stamina_reserve = 2600.0;    // do not dash below this stamina when positioning
-  int set_play_urgency_cycles = 30;   // after this long in our set play, the second nearest goes too
+  int set_play_urgency_cycles = 10;   // after this long in our set play, the second nearest goes too
   int version = 19;
   bool handle_stop_signals = false;   // set by main: SIGINT/SIGTERM end the game cleanly (bye, save)
 

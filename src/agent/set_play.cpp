@@ -10,10 +10,13 @@ bool isSetPlayTaker(const Situation& s, int urgency_cycles) {
   const bool goalie_may_take = inOwnPenaltyArea(s.ball_pos);
   if (s.self_goalie && !goalie_may_take) return false;
   const double own = (s.self_pos - s.ball_pos).norm();
-  int nearer = 0;  // teammates strictly nearer than self
+  // Teammates clearly nearer than self. Positions of far players are rough in every model: with no
+  // margin two players can each believe the other nearer and nobody goes; near-ties both go.
+  constexpr double kTieMargin = 2.0;
+  int nearer = 0;
   for (const KnownPlayer& mate : s.teammates) {
     if (mate.goalie && !goalie_may_take) continue;
-    if ((mate.pos - s.ball_pos).norm() < own) ++nearer;
+    if ((mate.pos - s.ball_pos).norm() < own - kTieMargin) ++nearer;
   }
   if (nearer == 0) return true;
   return nearer == 1 && s.cycles_in_mode >= urgency_cycles;

@@ -50,6 +50,17 @@ TEST_F(SetPlayTest, MidfielderTakingASetPlayUsesThePassChoice) {
   EXPECT_EQ(passes.calls, 1);
 }
 
+TEST_F(SetPlayTest, NearTiesBothGo) {
+  // 11 is 1 m nearer than 9 by 9's model: too close to call, both go; 3 m nearer: 9 stays.
+  Situation s = playOn(9, Vec2(15.0, 20.0), Vec2(15.0, 34.0));
+  s.mode = PlayMode::CornerKickLeft;
+  s.cycles_in_mode = 1;
+  s.teammates = {mate(11, Vec2(15.0, 21.0))};
+  EXPECT_TRUE(isSetPlayTaker(s, 30));
+  s.teammates = {mate(11, Vec2(15.0, 23.0))};
+  EXPECT_FALSE(isSetPlayTaker(s, 30));
+}
+
 TEST_F(SetPlayTest, SecondNearestGoesWhenTheKickIsOverdue) {
   Situation s = playOn(9, Vec2(5.0, 22.0), Vec2(15.0, 34.0));
   s.mode = PlayMode::FreeKickLeft;
