@@ -144,15 +144,33 @@ TEST(OnlineCoach, SeesTheFieldEachCycleWithItsEyeOnAndChangesPlayerTypes) {
 
   coach.send("(eye on)");
   EXPECT_EQ(nextReply(coach), "(ok eye on)");
-  for (int k = 0; k < 4; ++k) playerCycle(player);
-  const auto seen = receiveAll(coach, 100ms);
+  // With its eye on the coach is sent (think) and waited for, as rcssserver does in synch mode.
+  std::vector<std::string> seen;
+  int thinks = 0;
+  for (int k = 0; k < 4; ++k) {
+    playerCycle(player);
+    for (auto m = coach.receive(1000ms); m; m = coach.receive(1000ms)) {
+      seen.push_back(*m);
+      if (*m == "(think)") {
+        ++thinks;
+        coach.send("(done)");
+        break;
+      }
+    }
+  }
+  EXPECT_GE(thinks, 3);
   const auto sees = std::count_if(seen.begin(), seen.end(), [](const std::string& m) { return m.rfind("(see_global ", 0) == 0; });
   EXPECT_GE(sees, 3);
   EXPECT_TRUE(std::any_of(seen.begin(), seen.end(), [](const std::string& m) {
     return m.rfind("(see_global ", 0) == 0 && m.find("((p \"Alpha\" 1 3)") != std::string::npos;
   }));
   coach.send("(eye off)");
-  EXPECT_EQ(nextReply(coach), "(ok eye off)");
+  std::string reply = nextReply(coach);
+  while (reply == "(think)") {
+    coach.send("(done)");
+    reply = nextReply(coach);
+  }
+  EXPECT_EQ(reply, "(ok eye off)");
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // ServerApp: the online coaches (spec 1.5, rcssserver's OnlineCoach). A coach connects to olcoach_port
 // with `(init TEAM [NAME] [(version V)])` for a team that has players, gets `(init SIDE ok)` and the
 // parameter messages, and then talks to its own socket: look/check_ball/team_names, eye (see_global
-// every cycle), change_player_type with the substitution limits, freeform say, done, bye.
+// every cycle), change_player_type with the substitution limits, freeform say, done, bye. In synch
+// mode a coach with its eye on gets (think) and is waited for like a player.
 #include <cctype>
 #include <cstdlib>
 #include <ostream>

@@ -139,6 +139,13 @@ void ServerApp::beginThink() {
     trainer_->waited = trainer_->eye;
     if (trainer_->waited) trainer_->socket->queue("(think)", trainer_->peer);
   }
+  // rcssserver also waits for each online coach whose eye is on.
+  for (auto& c : olcoaches_) {
+    if (!c) continue;
+    c->done = false;
+    c->waited = c->eye;
+    if (c->waited) c->socket->queue("(think)", c->peer);
+  }
   flushAll();
 }
 
@@ -147,6 +154,8 @@ bool ServerApp::allDone() const {
     const Client* c = clients_[i].get();
     if (c && c->waited && !c->done && sim_.state().players[i].enabled) return false;
   }
+  for (const auto& c : olcoaches_)
+    if (c && c->waited && !c->done) return false;
   return !(trainer_ && trainer_->waited && !trainer_->done);
 }
 
