@@ -62,9 +62,10 @@ TEST(Trainer, HearsTheRefereeOnlyWithItsEarOn) {
   for (int k = 0; k < 3; ++k) playerCycle(player);
   const auto ear_on = receiveAll(trainer);
   EXPECT_TRUE(contains(ear_on, "(ok ear on)"));
-  EXPECT_TRUE(anyStartsWith(ear_on, "(hear ") && std::any_of(ear_on.begin(), ear_on.end(), [](const std::string& m) {
-                return m.find(" referee play_on)") != std::string::npos;
-              }));
+  // The trainer's form is (hear referee TIME MSG) (rcssserver's SerializerCoachStdv1), unlike a player's.
+  EXPECT_TRUE(std::any_of(ear_on.begin(), ear_on.end(), [](const std::string& m) {
+    return m.rfind("(hear referee ", 0) == 0 && m.ends_with(" play_on)");
+  }));
   trainer.send("(ear off)");
   for (int k = 0; k < 2; ++k) playerCycle(player);
   trainer.send("(change_mode free_kick_l)");

@@ -260,8 +260,14 @@ void ServerApp::flushEvents() {
     buildRefereeHear(k < ev.referee_times.size() ? ev.referee_times[k] : g.time, ev.referee[k], buffer_);
     for (std::size_t i = 0; i < clients_.size(); ++i)
       if (clients_[i] && sim_.state().players[i].enabled) clients_[i]->socket->queue(buffer_.view(), clients_[i]->peer);
-    if (trainer_ && trainer_->ear) trainer_->socket->queue(buffer_.view(), trainer_->peer);
     sendToOnlineCoaches(buffer_.view());
+    if (trainer_ && trainer_->ear) {
+      // rcssserver's trainer grammar puts the sender before the time: (hear referee TIME MSG).
+      buffer_.clear();
+      buffer_.put("(hear referee ").putInt(k < ev.referee_times.size() ? ev.referee_times[k] : g.time).put(' ');
+      buffer_.put(ev.referee[k]).put(')');
+      trainer_->socket->queue(buffer_.view(), trainer_->peer);
+    }
     if (rcl_) rcl_->referee(g, ev.referee[k]);
   }
   for (const PlayerTypeChange& change : ev.type_changes) {
