@@ -64,13 +64,19 @@ void WorldModel::noteBallTouches(const VisualObservation& see, bool ball_motion_
     }
   }
   const bool own_kick_just_now = last_touch_.by_self && last_touch_.cycle >= see.time - 1;
-  const Player* toucher = flagged;
+  // Our own kick and a kick heard of are exact. A k flag also shows a kick that missed the ball, and
+  // a fast ball passes players without touching them: over an exact kick, a sight counts only when
+  // the ball changed course, or when a slow ball has been left near a player for a while.
+  const bool exact = last_touch_.heard || last_touch_.by_self;
+  const bool slow_and_old = ball_.vel.norm() < 0.3 && last_touch_.cycle < see.time - 10;
+  const Player* toucher = nullptr;
+  if (flagged && (!exact || ball_motion_changed)) toucher = flagged;
   if (!toucher && ball_motion_changed && !own_kick_just_now) toucher = nearest;
   // At the ball without a kick seen: an opponent there wins (a contested ball is no back pass).
-  if (!toucher && nearest && nearest_dist < reach) toucher = nearest_theirs ? nearest_theirs : nearest;
+  if (!toucher && nearest && nearest_dist < reach && (!exact || slow_and_old))
+    toucher = nearest_theirs ? nearest_theirs : nearest;
   if (toucher == nullptr) return;
-  // Our own kick and a kick heard of are exact; only a flagged kicker seen since overrides them.
-  const bool exact = last_touch_.heard || last_touch_.by_self;
+  // The motion change right after an exact kick is that kick's.
   if (toucher != flagged && exact && last_touch_.cycle >= see.time - 3) return;
   last_touch_ = {toucher->team, false, toucher->unum, see.time - 1};
 }

@@ -469,21 +469,28 @@ TEST(WorldModel, RemembersWhoTouchedTheBallLast) {
   see.time = 7;
   wm.applySee(see);  // the unflagged opponent still next to the ball
   EXPECT_TRUE(wm.ballLastTouchedByUs());
+  // A k-flagged opponent next to a ball that keeps its course missed it (the flag shows failed kicks).
+  b.time = 8;
+  wm.applyBodySense(b);
+  see.time = 8;
+  see.players[0].kicked = true;
+  wm.applySee(see);
+  EXPECT_TRUE(wm.ballLastTouchedByUs());
   // An opponent's say: theirs.
-  said.time = 8;
+  said.time = 9;
   said.sender = HearSender::Opponent;
   wm.applyHear(said);
   EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Theirs);
 
   // A restart forgets it; play_on after it does not.
   HearMessage hear;
-  hear.time = 9;
+  hear.time = 10;
   hear.sender = HearSender::Referee;
   hear.referee.play_mode = PlayMode::KickInLeft;
   wm.applyHear(hear);
   EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Unknown);
   // A say about a kick before the restart, heard after it, does not count.
-  said.time = 9;
+  said.time = 10;
   said.sender = HearSender::Teammate;
   wm.applyHear(said);
   EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Unknown);
