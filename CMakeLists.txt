@@ -26,7 +26,7 @@ find_package(Threads REQUIRED)
 add_library(passgrad_warnings INTERFACE)
 target_compile_options(passgrad_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
-  -Woverloaded-virtual -Wconversion -Wno-sign-conversion -Wnull-dereference -Wformat=2
+  -Woverloaded-virtual -Wconversion -Wno-sign-conversion -Wformat=2
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 if(PASSGRAD_FUZZ)

@@ -8,7 +8,7 @@ if(TARGET agent AND TARGET skills AND TARGET worldmodel AND TARGET soccer_server
   set_source_files_properties(scenario_player.cpp live_support.cpp live_scenario.cpp live_realtime_test.cpp
                               PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 
-  passgrad_add_test(live_integration_test
+  passgrad_add_test(live_integration_test SERIAL
     SOURCES live_support.cpp live_scenario.cpp live_localisation_test.cpp live_ball_test.cpp live_realtime_test.cpp
     LIBS worldmodel server_net common
     LABELS live)
