@@ -16,7 +16,7 @@ if(TARGET server_app)
     LIBS server_app)
 endif()
 if(TARGET server_app)
-  passgrad_add_test(server_game_test
+  passgrad_add_test(server_game_test SERIAL
     SOURCES game_test.cpp
     LIBS server_app)
 endif()
