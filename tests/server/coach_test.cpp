@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <regex>
 
 #include "server/net/udp_client.h"
 #include "test_server.h"
@@ -163,7 +164,10 @@ TEST(OnlineCoach, SeesTheFieldEachCycleWithItsEyeOnAndChangesPlayerTypes) {
   const auto sees = std::count_if(seen.begin(), seen.end(), [](const std::string& m) { return m.rfind("(see_global ", 0) == 0; });
   EXPECT_GE(sees, 3);
   EXPECT_TRUE(std::any_of(seen.begin(), seen.end(), [](const std::string& m) {
-    return m.rfind("(see_global ", 0) == 0 && m.find("((p \"Alpha\" 1 3)") != std::string::npos;
+    // rcssserver's form: goals right first, the short name without the type, integer body and neck.
+    static const std::regex alpha_1(R"(\(\(p "Alpha" 1\)( -?[0-9.e+-]+){4} -?[0-9]+ -?[0-9]+\))");
+    return m.rfind("(see_global ", 0) == 0 && m.find(" ((g r) 52.5 0) ((g l) -52.5 0) ((b) ") != std::string::npos &&
+           std::regex_search(m, alpha_1);
   }));
   coach.send("(eye off)");
   std::string reply = nextReply(coach);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "server/core/wire_angles.h"
 #include "server/core/simulation.h"
 
 namespace pg::server {
@@ -148,14 +149,15 @@ TrainerResult Simulation::executeTrainerCommand(std::string_view datagram) {
     else r.eye = trainer_eye_ = on;
     reply("(ok " + com + " " + mode + ")");
   } else if (com == "look") {
-    std::string out = "(ok look " + std::to_string(state_.game.time) + " ((g l) -52.5 0) ((g r) 52.5 0) ((b) " +
+    std::string out = "(ok look " + std::to_string(state_.game.time) + " ((g r) 52.5 0) ((g l) -52.5 0) ((b) " +
                       fmt(state_.ball.pos.x()) + " " + fmt(state_.ball.pos.y()) + " " + fmt(state_.ball.vel.x()) +
                       " " + fmt(state_.ball.vel.y()) + ")";
     for (const PlayerState& p : state_.players) {
       if (!p.enabled) continue;
       out += " ((p \"" + state_.game.team_names[sideIndex(p.id.side)] + "\" " + std::to_string(p.id.unum) +
              (p.goalie ? " goalie" : "") + ") " + fmt(p.pos.x()) + " " + fmt(p.pos.y()) + " " + fmt(p.vel.x()) + " " +
-             fmt(p.vel.y()) + " " + fmt(p.body_committed) + " " + fmt(p.neck_committed) + ")";
+             fmt(p.vel.y()) + " " + std::to_string(truncatedWireDegrees(p.body_committed)) + " " +
+             std::to_string(truncatedWireDegrees(p.neck_committed)) + (p.tackling() ? " t" : "") + ")";
     }
     reply(out + ")");
   } else if (com == "check_ball") {

@@ -3,11 +3,13 @@
 #include <cmath>
 
 #include "common/geom/angle.h"
+#include "server/core/wire_angles.h"
 
 namespace pg::server {
 
 void buildSeeGlobal(const WorldState& world, const ServerParam& sp, MessageBuffer& out) {
-  out.put("(see_global ").putInt(world.game.time).put(" ((g l) -52.5 0) ((g r) 52.5 0)");
+  // Goals in rcssserver's field order: right, then left.
+  out.put("(see_global ").putInt(world.game.time).put(" ((g r) 52.5 0) ((g l) -52.5 0)");
   const BallState& b = world.ball;
   out.put(" ((b)").spaceNumber(b.pos.x()).spaceNumber(b.pos.y()).spaceNumber(b.vel.x()).spaceNumber(b.vel.y()).put(')');
   for (const PlayerState& p : world.players) {
@@ -15,12 +17,12 @@ void buildSeeGlobal(const WorldState& world, const ServerParam& sp, MessageBuffe
     out.put(" ((p \"").put(world.game.team_names[static_cast<std::size_t>(sideIndex(p.id.side))]).put("\" ");
     out.putInt(p.id.unum);
     if (p.goalie) out.put(" goalie");
-    out.spaceInt(p.type).put(')');
+    out.put(')');  // the player's short name carries no type
     out.spaceNumber(p.pos.x()).spaceNumber(p.pos.y()).spaceNumber(p.vel.x()).spaceNumber(p.vel.y());
-    out.spaceNumber(p.body_committed).spaceNumber(p.neck_committed);
+    out.spaceInt(truncatedWireDegrees(p.body_committed)).spaceInt(truncatedWireDegrees(p.neck_committed));
     if (p.arm.pointing(sp.point_to_duration)) {
       const Vec2 rel = p.arm.target - p.pos;
-      out.spaceNumber(normalizeDeg(std::atan2(rel.y(), rel.x()) * kDegPerRad));
+      out.spaceInt(static_cast<int>(std::rint(normalizeDeg(std::atan2(rel.y(), rel.x()) * kDegPerRad))));
     }
     if (p.tackling()) out.put(" t");
     else if (p.kickedLastCycle()) out.put(" k");

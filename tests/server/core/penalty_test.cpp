@@ -187,7 +187,9 @@ TEST(PenaltyShootOut, FullShootOutEndsWhenOneSideCannotCatchUp) {
     s.shoot("Beta", 2 + round);
     ASSERT_TRUE(s.stepUntil(PlayMode::PenaltyScoreRight, 200)) << round;
     ASSERT_TRUE(s.stepUntil(PlayMode::PenaltyReadyLeft)) << round;
-    if (round < 2) ASSERT_TRUE(s.stepUntil(PlayMode::PenaltyMissLeft)) << round;  // no kick: a miss
+    if (round < 2) {
+      ASSERT_TRUE(s.stepUntil(PlayMode::PenaltyMissLeft)) << round;  // no kick: a miss
+    }
   }
   ASSERT_TRUE(s.stepUntil(PlayMode::TimeOver, 200));
   EXPECT_TRUE(s.heard("penalty_winner_r"));

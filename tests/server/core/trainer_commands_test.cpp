@@ -98,3 +98,20 @@ TEST(Trainer, OneCommandPerDatagramAsTheRealServer) {
 
 }  // namespace
 }  // namespace pg::server::test
+
+namespace pg::server::test {
+namespace {
+
+// rcssserver's look lists the goals in field order (right first) and prints body and neck through an
+// int after the radian round trip: a body of 30 degrees reads 29, -45.5 reads -45.
+TEST(Trainer, LookPrintsGoalsRightFirstAndTruncatedIntegerAngles) {
+  auto sim = makeTrainerGame();
+  ASSERT_EQ(only(sim->executeTrainerCommand("(move (player Alpha 1) -40 5 30 0 0)")), "(ok move)");
+  sim->mutableState().player({Side::Left, 1}).neck_committed = -45.5;
+  const std::string look = only(sim->executeTrainerCommand("(look)"));
+  EXPECT_NE(look.find(" ((g r) 52.5 0) ((g l) -52.5 0) ((b) "), std::string::npos) << look;
+  EXPECT_NE(look.find("((p \"Alpha\" 1) -40 5 0 0 29 -45)"), std::string::npos) << look;
+}
+
+}  // namespace
+}  // namespace pg::server::test
