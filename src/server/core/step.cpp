@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "server/core/mode_clock.h"
 #include "server/core/physics.h"
 #include "server/core/referee/referees.h"
 #include "server/core/simulation.h"
@@ -10,20 +11,6 @@ namespace pg::server {
 namespace {
 
 constexpr double kEps = 1e-10;
-
-// Modes in which objects move but the clock waits for the referee (spec 2.4).
-bool isStoppageMode(PlayMode pm) {
-  switch (pm) {
-    case PlayMode::GoalLeft: case PlayMode::GoalRight: case PlayMode::OffsideLeft: case PlayMode::OffsideRight:
-    case PlayMode::IllegalDefenseLeft: case PlayMode::IllegalDefenseRight: case PlayMode::FoulChargeLeft:
-    case PlayMode::FoulChargeRight: case PlayMode::FoulPushLeft: case PlayMode::FoulPushRight:
-    case PlayMode::BackPassLeft: case PlayMode::BackPassRight: case PlayMode::FreeKickFaultLeft:
-    case PlayMode::FreeKickFaultRight: case PlayMode::CatchFaultLeft: case PlayMode::CatchFaultRight:
-      return true;
-    default:
-      return false;
-  }
-}
 
 // Accumulated separation targets of one object within one collision pass.
 struct CollisionTarget {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "server/core/mode_clock.h"
 #include "server/core/referee/field_areas.h"
 #include "server/core/simulation.h"
 
@@ -20,21 +21,6 @@ bool isFreeKickLike(PlayMode pm) {
     case PlayMode::KickOffLeft: case PlayMode::KickOffRight: case PlayMode::KickInLeft: case PlayMode::KickInRight:
     case PlayMode::FreeKickLeft: case PlayMode::FreeKickRight: case PlayMode::CornerKickLeft:
     case PlayMode::CornerKickRight: case PlayMode::IndirectFreeKickLeft: case PlayMode::IndirectFreeKickRight:
-      return true;
-    default:
-      return false;
-  }
-}
-
-// Offence modes and other stopped states in which set-play logic does not run.
-bool isStoppedMode(PlayMode pm) {
-  switch (pm) {
-    case PlayMode::BeforeKickOff: case PlayMode::TimeOver: case PlayMode::GoalLeft: case PlayMode::GoalRight:
-    case PlayMode::OffsideLeft: case PlayMode::OffsideRight: case PlayMode::IllegalDefenseLeft:
-    case PlayMode::IllegalDefenseRight: case PlayMode::FoulChargeLeft: case PlayMode::FoulChargeRight:
-    case PlayMode::FoulPushLeft: case PlayMode::FoulPushRight: case PlayMode::BackPassLeft:
-    case PlayMode::BackPassRight: case PlayMode::FreeKickFaultLeft: case PlayMode::FreeKickFaultRight:
-    case PlayMode::CatchFaultLeft: case PlayMode::CatchFaultRight:
       return true;
     default:
       return false;
@@ -168,13 +154,13 @@ void FreeKickRule::analyse() {
     }
     return;
   }
-  if (pm != PlayMode::PlayOn && !isStoppedMode(pm) && sim_.state().ball.vel != Vec2(0.0, 0.0))
+  if (pm != PlayMode::PlayOn && !isClockStopped(pm) && sim_.state().ball.vel != Vec2(0.0, 0.0))
     sim_.changePlayMode(PlayMode::PlayOn);
   sim_.placePlayersInField();
   // Note: before_kick_off and goal_l/r are not excluded here (the real referee clears around the
   // ball in them too, away from the side that will kick off).
   const bool clears = pm != PlayMode::PlayOn && pm != PlayMode::TimeOver && !isGoalKick(pm) &&
-                      (!isStoppedMode(pm) || pm == PlayMode::BeforeKickOff || pm == PlayMode::GoalLeft ||
+                      (!isClockStopped(pm) || pm == PlayMode::BeforeKickOff || pm == PlayMode::GoalLeft ||
                        pm == PlayMode::GoalRight);
   if (clears) {
     const auto kicker = sim_.kickOffSide();

@@ -1,27 +1,10 @@
 #include "server/core/referee/time_rule.h"
 
+#include "server/core/mode_clock.h"
 #include "server/core/referee/field_areas.h"
 #include "server/core/simulation.h"
 
 namespace pg::server {
-namespace {
-
-// Modes in which the clock stands still, so no time-based decision can fall due.
-bool clockStopped(PlayMode pm) {
-  switch (pm) {
-    case PlayMode::BeforeKickOff: case PlayMode::TimeOver: case PlayMode::GoalLeft: case PlayMode::GoalRight:
-    case PlayMode::OffsideLeft: case PlayMode::OffsideRight: case PlayMode::IllegalDefenseLeft:
-    case PlayMode::IllegalDefenseRight: case PlayMode::FoulChargeLeft: case PlayMode::FoulChargeRight:
-    case PlayMode::FoulPushLeft: case PlayMode::FoulPushRight: case PlayMode::BackPassLeft:
-    case PlayMode::BackPassRight: case PlayMode::FreeKickFaultLeft: case PlayMode::FreeKickFaultRight:
-    case PlayMode::CatchFaultLeft: case PlayMode::CatchFaultRight:
-      return true;
-    default:
-      return false;
-  }
-}
-
-}  // namespace
 
 void TimeRule::endGame(const char* message) {
   sim_.announce(message);
@@ -30,7 +13,7 @@ void TimeRule::endGame(const char* message) {
 
 void TimeRule::analyse() {
   const GameState& g = sim_.state().game;
-  if (clockStopped(g.play_mode)) return;
+  if (isClockStopped(g.play_mode)) return;
   const ServerParam& sp = sim_.serverParam();
   const int half = sp.halfTimeCycles();
   if (half <= 0) return;  // negative half_time: no time limit
