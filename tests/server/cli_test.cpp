@@ -155,6 +155,20 @@ TEST_F(CliTest, SigintEndsTheGameAndWritesTheLogs) {
   EXPECT_FALSE(fs::exists(dir_ / "incomplete.rcg"));
 }
 
+// With nobody to wait for, a synch cycle never enters the think-phase poll; the signal must still end it
+// (it once ran on at full CPU, deaf to SIGTERM, after its players had gone).
+TEST_F(CliTest, SigtermEndsASynchServerWithNobodyToWaitFor) {
+  const Process p = spawn({"server::port=0", "server::coach_port=0", "server::olcoach_port=0",
+                           "server::synch_mode=true", "server::game_logging=false", "server::text_logging=false",
+                           "--pregame-pause-ms", "0"},
+                          dir_);
+  ASSERT_TRUE(p.waitUntilStarted());
+  std::this_thread::sleep_for(100ms);
+  ::kill(p.pid, SIGTERM);
+  EXPECT_EQ(p.wait(), 0);
+  EXPECT_NE(p.readOut().find("RESULT "), std::string::npos) << p.readOut() << p.readErr();
+}
+
 TEST_F(CliTest, SigtermEndsARealTimeServer) {
   const Process p = spawn({"server::port=0", "server::coach_port=0", "server::olcoach_port=0",
                            "server::game_logging=false", "server::text_logging=false"},

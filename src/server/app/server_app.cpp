@@ -91,11 +91,7 @@ void ServerApp::poll(Clock::time_point deadline, bool stop_when_all_done) {
     Clock::time_point from;
     ~Account() { total += secondsSince(from); }
   } account{profile_.wait_s, begin};
-  const auto pollSignals = [this] {
-    io_.poll();  // delivers signals (signal_set)
-    if (io_.stopped()) io_.restart();
-  };
-  pollSignals();
+  deliverSignals();
   while (!finished_) {
     if (stop_requested_) {
       finished_ = true;
@@ -104,9 +100,15 @@ void ServerApp::poll(Clock::time_point deadline, bool stop_when_all_done) {
     if (stop_when_all_done && allDone()) return;
     if (Clock::now() >= deadline) return;
     // Spinning before sleeping was measured to cost more CPU than it saves wake-ups (2 cores).
-    if (poller_.waitAndDispatch(deadline, std::chrono::milliseconds(50)) == 0) pollSignals();
+    if (poller_.waitAndDispatch(deadline, std::chrono::milliseconds(50)) == 0) deliverSignals();
     flushAll();
   }
+}
+
+// Runs ready Asio handlers without blocking: this is how the signal_set's SIGINT/SIGTERM arrive.
+void ServerApp::deliverSignals() {
+  io_.poll();
+  if (io_.stopped()) io_.restart();
 }
 
 void ServerApp::flushAll() {
@@ -176,6 +178,8 @@ Clock::duration ServerApp::minimumThinkTime() const {
 }
 
 void ServerApp::step() {
+  // Also here: with nobody to wait for (no players, or all done at once) a synch cycle never polls.
+  deliverSignals();
   if (stop_requested_) {
     finished_ = true;
     return;

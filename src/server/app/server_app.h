@@ -113,6 +113,7 @@ class ServerApp final : public CycleLoop {
   void sendSensors();
   void sendToPlayer(int index, std::string_view text);
   void finish();
+  void deliverSignals();
   void flushAll();
   std::string playerLabel(PlayerId id) const;
 
