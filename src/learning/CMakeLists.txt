@@ -7,6 +7,7 @@ add_library(learning
   reinforce_learner.cpp
   weights_store.cpp
   episode_log.cpp
+  decision_log.cpp
   learning_options.cpp
   pass_learning_agent.cpp
 )

@@ -57,6 +57,8 @@ void applyLearningOption(LearningOptions& options, std::string_view name, std::s
     options.learning_rate = positiveNumber(name, value, true);
   } else if (name == "episode_log") {
     options.episode_log = std::string(value);
+  } else if (name == "decision_log") {
+    options.decision_log = std::string(value);
   } else if (name == "save_every_episodes") {
     std::size_t n = 0;
     const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
@@ -102,16 +104,28 @@ LearningOptions loadLearningConf(const std::filesystem::path& path, LearningOpti
 
 // The default log sits next to the weights, so only the learn mode writes it: a random-pass or greedy
 // team started with the same weights dir must not append its episodes to the learner's curve.
-std::filesystem::path episodeLogPath(const LearningOptions& options, int unum) {
-  if (options.episode_log == "none") return {};
-  if (options.episode_log.empty() && options.policy != PolicyMode::Learn) return {};
-  std::string pattern = options.episode_log.empty()
-                            ? (options.weights_dir / "midfielder_{unum}_episodes.csv").string()
-                            : options.episode_log;
+namespace {
+
+std::string withUnum(std::string pattern, int unum) {
   const std::string key = "{unum}";
   for (auto at = pattern.find(key); at != std::string::npos; at = pattern.find(key))
     pattern.replace(at, key.size(), std::to_string(unum));
   return pattern;
+}
+
+}  // namespace
+
+std::filesystem::path episodeLogPath(const LearningOptions& options, int unum) {
+  if (options.episode_log == "none") return {};
+  if (options.episode_log.empty() && options.policy != PolicyMode::Learn) return {};
+  return withUnum(options.episode_log.empty() ? (options.weights_dir / "midfielder_{unum}_episodes.csv").string()
+                                              : options.episode_log,
+                  unum);
+}
+
+std::filesystem::path decisionLogPath(const LearningOptions& options, int unum) {
+  if (options.decision_log.empty() || options.decision_log == "none") return {};
+  return withUnum(options.decision_log, unum);
 }
 
 }  // namespace pg::learning

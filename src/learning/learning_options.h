@@ -28,6 +28,8 @@ struct LearningOptions {
   // mode <weights_dir>/midfielder_{unum}_episodes.csv, in greedy and random mode no log.
   std::string episode_log;
   std::size_t save_every_episodes = 50;  // 0: save at game end only
+  // Decision CSV (one row per pass decision); "{unum}" is replaced; empty or "none": no log.
+  std::string decision_log;
 };
 
 class LearningOptionsError : public std::runtime_error {
@@ -36,7 +38,7 @@ class LearningOptionsError : public std::runtime_error {
 };
 
 // Sets one option by its conf name (policy, weights_dir, temperature, greedy_temperature,
-// learning_rate, episode_log, save_every_episodes); throws LearningOptionsError for an unknown name
+// learning_rate, episode_log, save_every_episodes, decision_log); throws LearningOptionsError for an unknown name
 // or a bad value (T <= 0, eps < 0, non-numbers).
 void applyLearningOption(LearningOptions& options, std::string_view name, std::string_view value);
 
@@ -47,5 +49,7 @@ LearningOptions loadLearningConf(const std::filesystem::path& path, LearningOpti
 
 // The episode log path for midfielder `unum` (empty path: no log).
 std::filesystem::path episodeLogPath(const LearningOptions& options, int unum);
+// The decision log path for midfielder `unum` (empty path: no log).
+std::filesystem::path decisionLogPath(const LearningOptions& options, int unum);
 
 }  // namespace pg::learning

@@ -35,6 +35,8 @@ PassLearningAgent::PassLearningAgent(const LearningOptions& options, int self_un
       learner_(record_.weights, options.learning_rate) {
   if (const auto log_path = episodeLogPath(options_, self_unum_); !log_path.empty())
     log_ = std::make_unique<EpisodeLog>(log_path);
+  if (const auto path = decisionLogPath(options_, self_unum_); !path.empty())
+    decisions_log_ = std::make_unique<DecisionLog>(path);
 }
 
 PassLearningAgent::~PassLearningAgent() = default;
@@ -75,6 +77,9 @@ ActionChoice PassLearningAgent::choosePass(const WorldView& view, std::mt19937_6
     choice.receiver_unum = view.teammates[chosen].unum;
     choice.target = view.teammates[chosen].position;
   }
+  if (decisions_log_)
+    decisions_log_->append({view.current_cycle, actions.size(), choice.dribble, choice.receiver_unum,
+                            view.self_position, choice.target, choice.probability, actions[chosen]});
   return choice;
 }
 

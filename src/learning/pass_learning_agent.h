@@ -8,6 +8,7 @@
 #include <random>
 
 #include "learning/boltzmann_policy.h"
+#include "learning/decision_log.h"
 #include "learning/episode_log.h"
 #include "learning/learning_options.h"
 #include "learning/possession_tracker.h"
@@ -72,6 +73,7 @@ class PassLearningAgent {
   ReinforceLearner learner_;
   PossessionTracker tracker_;
   std::unique_ptr<EpisodeLog> log_;
+  std::unique_ptr<DecisionLog> decisions_log_;
   std::size_t episodes_since_save_ = 0;
   bool game_ended_ = false;
 };

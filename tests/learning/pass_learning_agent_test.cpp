@@ -267,6 +267,41 @@ TEST(PassLearningAgent, LearnsToPreferThePassThatKeepsTheBallLonger) {
   EXPECT_GT(probabilityOfOpenPass(c), 0.9);
 }
 
+TEST(PassLearningAgent, TheDecisionLogHasOneRowPerChoiceWithTheChosenHeuristics) {
+  TempDir dir;
+  LearningOptions options = optionsIn(dir, PolicyMode::Random);
+  options.decision_log = (dir.path() / "decisions_{unum}.csv").string();
+  const auto path = dir.path() / "decisions_8.csv";
+  std::vector<ActionChoice> choices;
+  const WorldView v = sampleView(200);
+  {
+    PassLearningAgent agent(options, 8);
+    std::mt19937_64 rng(3);
+    for (int i = 0; i < 6; ++i) choices.push_back(agent.choosePass(v, rng));
+  }
+  {
+    PassLearningAgent reopened(options, 8);  // appends after the existing rows, no second header
+    std::mt19937_64 rng(4);
+    choices.push_back(reopened.choosePass(v, rng));
+  }
+  std::ifstream in(path);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, DecisionLog::kHeader);
+  const auto actions = actionsOf(v);
+  for (const ActionChoice& c : choices) {
+    ASSERT_TRUE(std::getline(in, line));
+    const HeuristicValues& u = actions[actionIndex(c, v)];
+    const DecisionLogRow expected{200, 4, c.dribble, c.receiver_unum, v.self_position, c.target, 0.25, u};
+    EXPECT_EQ(line, DecisionLog::formatRow(expected));
+    EXPECT_EQ(line.rfind(c.dribble ? "200,4,dribble,8," : "200,4,pass,", 0), 0u) << line;
+  }
+  EXPECT_FALSE(std::getline(in, line));
+  std::ofstream(dir.path() / "other_8.csv") << "cycle,something else\n";
+  options.decision_log = (dir.path() / "other_{unum}.csv").string();
+  EXPECT_THROW(PassLearningAgent(options, 8), std::runtime_error);
+}
+
 TEST(PassLearningAgent, AMalformedWeightsFileStopsTheStart) {
   TempDir dir;
   const LearningOptions options = optionsIn(dir, PolicyMode::Learn);
