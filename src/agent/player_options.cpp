@@ -13,7 +13,7 @@ constexpr const char* kUsage =
     "usage: player --host H --port P --team NAME [--goalie] [--conf FILE] [--seed S] [--log-dir DIR]\n"
     "              [--log-level off|error|info|debug|trace] [--reconnect UNUM]\n"
     "              [--policy learn|greedy|random] [--weights DIR] [--temperature T] [--learning-rate EPS]\n"
-    "              [--episode-log FILE]";
+    "              [--episode-log FILE] [--decision-log FILE]";
 
 // Options that may appear on the command line and in the conf file.
 po::options_description describe(PlayerOptions& o) {
@@ -34,6 +34,7 @@ po::options_description describe(PlayerOptions& o) {
       ("temperature", po::value<std::string>(), "Boltzmann temperature T while learning")
       ("learning-rate", po::value<std::string>(), "learning rate epsilon")
       ("episode-log", po::value<std::string>(), "episode CSV ({unum} is replaced), or none")
+      ("decision-log", po::value<std::string>(), "midfielder's decision CSV ({unum} is replaced), or none")
       ("formations", po::value(&o.formations), "formations file")
       ("learning-conf", po::value(&o.learning_conf), "learning conf file")
       ("server-timeout", po::value(&o.server_timeout_s), "seconds of silence before exiting")
@@ -107,7 +108,8 @@ OptionsResult parsePlayerOptions(const std::vector<std::string>& args, const std
     if (std::filesystem::exists(o.learning_conf)) o.learning = learning::loadLearningConf(o.learning_conf);
     const std::pair<const char*, const char*> learning_names[] = {
         {"policy", "policy"}, {"weights", "weights_dir"}, {"temperature", "temperature"},
-        {"learning-rate", "learning_rate"}, {"episode-log", "episode_log"}};
+        {"learning-rate", "learning_rate"}, {"episode-log", "episode_log"},
+        {"decision-log", "decision_log"}};
     for (const auto& [option, name] : learning_names)
       if (vm.count(option)) learning::applyLearningOption(o.learning, name, vm[option].as<std::string>());
   } catch (const learning::LearningOptionsError& e) {

@@ -5,6 +5,7 @@ add_library(experiment
   results/results_file.cpp
   logs/final_score.cpp
   logs/episode_log.cpp
+  logs/decision_log.cpp
   run/child_process.cpp
   run/interrupt.cpp
   run/port_allocator.cpp
@@ -16,6 +17,7 @@ add_library(experiment
   series/learning_series.cpp
   series/evaluation_series.cpp
   report/table1.cpp
+  report/policy_behaviour.cpp
   report/figures.cpp
   report/run_report.cpp
   cli/command_line.cpp

@@ -89,7 +89,8 @@ TEST(PlayerOptions, LearningOptionsOverrideTheLearningConf) {
   const auto r = parsePlayerOptions(std::vector<std::string>{"--conf", "/dev/null", "--learning-conf",
                                                              path.string(), "--policy", "greedy",
                                                              "--learning-rate", "0.05", "--weights", "/tmp/w",
-                                                             "--episode-log", "none"});
+                                                             "--episode-log", "none", "--decision-log",
+                                                             "/tmp/d_{unum}.csv"});
   std::filesystem::remove(path);
   ASSERT_TRUE(std::holds_alternative<PlayerOptions>(r)) << std::get<OptionsError>(r).message;
   const auto& l = std::get<PlayerOptions>(r).learning;
@@ -98,6 +99,7 @@ TEST(PlayerOptions, LearningOptionsOverrideTheLearningConf) {
   EXPECT_DOUBLE_EQ(l.learning_rate, 0.05);    // command line over the conf
   EXPECT_EQ(l.weights_dir, std::filesystem::path("/tmp/w"));
   EXPECT_EQ(l.episode_log, "none");
+  EXPECT_EQ(l.decision_log, "/tmp/d_{unum}.csv");
 }
 
 TEST(PlayerOptions, ProjectConfFilesAreValid) {

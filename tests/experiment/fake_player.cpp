@@ -62,6 +62,17 @@ int main(int argc, char** argv) {
     out << games + 1 << ",0,10,10," << -1.0 / (games + 2) << ",1," << w << ',' << 2 * w << ',' << 3 * w << ','
         << 4 * w << ',' << 5 * w << "\n";
   }
+  if (options.count("--decision-log") && unum >= 6 && unum <= 9) {
+    // One decision per midfielder: 6 dribbles, 7 passes back to the goalkeeper, 8 and 9 pass forward.
+    std::string log = options.at("--decision-log");
+    log.replace(log.find("{unum}"), 6, std::to_string(unum));
+    std::filesystem::create_directories(std::filesystem::path(log).parent_path());
+    std::ofstream out(log);
+    out << "cycle,options,action,receiver,passer_x,passer_y,target_x,target_y,probability,u1,u2,u3,u4,u5\n";
+    if (unum == 6) out << "10,11,dribble,6,0,0,0,0,0.5,10,5,9,2,9\n";
+    else if (unum == 7) out << "10,11,pass,1,-20,0,-50,0,1,10,10,10,2,8\n";
+    else out << "10,11,pass,10,0,0,10,0,1,10,5,9,2,9\n";
+  }
   const auto limit = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (!portFree(port) && std::chrono::steady_clock::now() < limit)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

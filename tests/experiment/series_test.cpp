@@ -11,6 +11,7 @@
 #include "experiment/run/child_process.h"
 #include "experiment/run/game_runner.h"
 #include "experiment/series/evaluation_series.h"
+#include "experiment/report/policy_behaviour.h"
 #include "experiment/series/learning_series.h"
 #include "experiment/util/files.h"
 #include "temp_dir.h"
@@ -76,12 +77,13 @@ TEST(ServerArguments, CarryTheFixedOptionsAndPorts) {
 }
 
 TEST(PlayerArguments, GoalieFirstAndPolicyOptions) {
-  TeamSetup team{"PGLearn", "learn", fs::path("/w"), 10.0, 0.1, std::string("/e/mf_{unum}.csv"), {"--x", "y"}};
+  TeamSetup team{"PGLearn", "learn", fs::path("/w"), 10.0, 0.1, std::string("/e/mf_{unum}.csv"), {"--x", "y"},
+                 std::string("/d/mf_{unum}.csv")};
   const auto goalie = playerArguments(team, 6000, 0, 5);
   const std::vector<std::string> expected = {"--host", "127.0.0.1", "--port", "6000", "--team", "PGLearn", "--goalie",
                                              "--seed", "5", "--policy", "learn", "--weights", "/w", "--temperature",
                                              "10", "--learning-rate", "0.1", "--episode-log", "/e/mf_{unum}.csv",
-                                             "--x", "y"};
+                                             "--decision-log", "/d/mf_{unum}.csv", "--x", "y"};
   EXPECT_EQ(goalie, expected);
   const auto field_player = playerArguments(team, 6000, 3, 5);
   EXPECT_EQ(std::count(field_player.begin(), field_player.end(), "--goalie"), 0);
@@ -220,6 +222,12 @@ TEST(EvaluationSeries, ParallelGamesAlternateSidesAndResume) {
   }
   // The evaluated weights were copied, and the greedy team did not change them.
   EXPECT_EQ(weightsCount(config.out / "weights", 8), 5);
+  // Each game's evaluated midfielders (and only theirs) wrote their decisions into that game's folder.
+  const PolicyBehaviour chosen = summarizeDecisions(config.out);
+  EXPECT_EQ(chosen.games, 4);
+  EXPECT_EQ(chosen.decisions, 4 * 4);  // the fake player writes one row per midfielder
+  EXPECT_EQ(chosen.dribbles, 4);       // number 6 dribbles, 7..9 pass
+  EXPECT_EQ(chosen.goalkeeper_passes, 4);
   std::ostringstream again;
   EXPECT_EQ(runEvaluation(config, ports, again).size(), 4u);
   EXPECT_EQ(again.str().find("game "), std::string::npos);

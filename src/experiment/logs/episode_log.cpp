@@ -1,5 +1,6 @@
 #include "experiment/logs/episode_log.h"
 
+#include "experiment/util/csv_text.h"
 #include "experiment/util/files.h"
 
 #include <algorithm>
@@ -15,40 +16,16 @@ namespace {
 constexpr std::array<std::string_view, 11> kColumns = {"episode", "begin", "end", "L",  "r",  "decisions",
                                                         "w1",      "w2",    "w3",  "w4", "w5"};
 
-std::vector<std::string_view> splitCsv(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
-  }
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-bool toDouble(std::string_view text, double& value) {
-  text = trim(text);
-  if (text.empty()) return false;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return error == std::errc() && end == text.data() + text.size();
-}
-
 // Maps our column order to the file's; positional when the first line is data.
 std::array<std::size_t, 11> columnPositions(const std::vector<std::string_view>& header, bool& is_header) {
   std::array<std::size_t, 11> positions{};
   double probe = 0.0;
-  is_header = !header.empty() && !toDouble(header[0], probe);
+  is_header = !header.empty() && !parseDouble(header[0], probe);
   for (std::size_t c = 0; c < kColumns.size(); ++c) {
     positions[c] = c;
     if (!is_header) continue;
     const auto found = std::find_if(header.begin(), header.end(),
-                                    [&](std::string_view name) { return trim(name) == kColumns[c]; });
+                                    [&](std::string_view name) { return trimField(name) == kColumns[c]; });
     if (found == header.end()) throw std::runtime_error("episode log: no column '" + std::string(kColumns[c]) + "'");
     positions[c] = static_cast<std::size_t>(found - header.begin());
   }
@@ -58,7 +35,7 @@ std::array<std::size_t, 11> columnPositions(const std::vector<std::string_view>&
 std::optional<EpisodeRow> parseRow(const std::vector<std::string_view>& fields, const std::array<std::size_t, 11>& at) {
   std::array<double, 11> v{};
   for (std::size_t c = 0; c < at.size(); ++c)
-    if (at[c] >= fields.size() || !toDouble(fields[at[c]], v[c])) return std::nullopt;
+    if (at[c] >= fields.size() || !parseDouble(fields[at[c]], v[c])) return std::nullopt;
   EpisodeRow row;
   row.episode = static_cast<long>(v[0]);
   row.begin = static_cast<long>(v[1]);
@@ -86,7 +63,7 @@ std::vector<EpisodeRow> readEpisodeLog(const std::filesystem::path& file) {
     const bool complete = newline != std::string::npos;
     const std::string_view line(text.data() + start, (complete ? newline : text.size()) - start);
     start = complete ? newline + 1 : text.size();
-    if (trim(line).empty()) continue;
+    if (trimField(line).empty()) continue;
     const auto fields = splitCsv(line);
     if (!have_positions) {
       bool is_header = false;

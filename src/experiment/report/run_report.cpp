@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "experiment/report/figures.h"
+#include "experiment/report/policy_behaviour.h"
 #include "experiment/report/table1.h"
 #include "experiment/results/results_file.h"
 #include "experiment/series/evaluation_series.h"
@@ -17,8 +18,10 @@ fs::path evaluationFolder(const fs::path& run, int n) { return run / "eval" / st
 
 std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>& checkpoints, std::ostream& log) {
   std::map<int, std::vector<GameRecord>> by_n;
+  std::map<int, PolicyBehaviour> behaviour_by_n;
   std::vector<std::string> notes;
   for (const int n : checkpoints) {
+    behaviour_by_n[n] = summarizeDecisions(evaluationFolder(run, n));
     const fs::path csv = evaluationResults(evaluationFolder(run, n));
     const auto loaded = loadResults(csv, evaluationCsvHeader());
     if (loaded.records.empty()) notes.push_back("no evaluation games yet for N = " + std::to_string(n));
@@ -47,6 +50,12 @@ std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>
         "team's. The interval is the 95 % Wilson score interval of the win rate; p is the exact one-sided binomial "
         "probability of at least that many wins if each game were won at our N = 0 win rate.\n\n"
      << table1Markdown(rows) << "\n"
+     << "## What the evaluated midfielders chose\n\n"
+     << "From the decision logs of the evaluation games (games/eval_NNN/decisions/mf_UNUM.csv): the share of "
+        "decisions that were dribbles, of passes that went forward (towards the opponent goal) and to the "
+        "goalkeeper, the mean gain in x of a pass (negative: backwards), and the mean probability of the chosen "
+        "action (1: deterministic; 1/|A| for uniform random).\n\n"
+     << policyBehaviourMarkdown(behaviour_by_n) << "\n"
      << "Figures: fig2.png (r50 per midfielder), fig3.png (w1..w5 of midfielder 8); data in figures/.\n";
   if (!notes.empty()) {
     md << "\nNotes:\n";

@@ -196,6 +196,7 @@ std::vector<std::string> playerArguments(const TeamSetup& team, int port, int in
   if (team.temperature) args.insert(args.end(), {"--temperature", number(*team.temperature)});
   if (team.learning_rate) args.insert(args.end(), {"--learning-rate", number(*team.learning_rate)});
   if (team.episode_log) args.insert(args.end(), {"--episode-log", *team.episode_log});
+  if (team.decision_log) args.insert(args.end(), {"--decision-log", *team.decision_log});
   args.insert(args.end(), team.extra_args.begin(), team.extra_args.end());
   return args;
 }

@@ -23,6 +23,8 @@ struct TeamSetup {
   // Passed to every player as --episode-log; the player names its own file from it.
   std::optional<std::string> episode_log;
   std::vector<std::string> extra_args;  // appended to every player's command line
+  // Passed as --decision-log (one CSV row per midfielder decision); none when unset.
+  std::optional<std::string> decision_log;
 };
 
 // The server hands out uniform numbers in connection order, and the first team to connect plays on

@@ -17,7 +17,11 @@ namespace fs = std::filesystem;
 std::string evaluationCsvHeader() { return csvHeader("evaluated_side"); }
 
 TeamSetup randomPassTeam() {
-  return TeamSetup{kRandomTeam, "random", std::nullopt, std::nullopt, std::nullopt, std::string("none"), {}};
+  TeamSetup team;
+  team.name = kRandomTeam;
+  team.policy = "random";
+  team.episode_log = "none";
+  return team;
 }
 
 TeamSetup prepareEvaluatedTeam(const EvaluationConfig& config) {
@@ -77,12 +81,16 @@ std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAlloca
       const int game = pending[i];
       const std::uint64_t seed = evaluationSeed(config.seed, game);
       const fs::path dir = gameFolder(config.out, "eval", game);
+      // What the evaluated midfielders chose, for the report (policyBehaviour); per game, so that
+      // parallel games never share a file and a replayed game starts from an empty log.
+      TeamSetup logged_subject = subject;
+      logged_subject.decision_log = (dir / "decisions" / "mf_{unum}.csv").string();
       try {
         std::optional<GameOutcome> outcome;
         for (int attempt = 1; !outcome; ++attempt) {
           fs::remove_all(dir);
           try {
-            outcome = playGame(seriesGameSpec(config.game, subject, opponent, game, seed, dir), ports, should_stop);
+            outcome = playGame(seriesGameSpec(config.game, logged_subject, opponent, game, seed, dir), ports, should_stop);
           } catch (const GameInterrupted&) {
             throw;
           } catch (const GameError& e) {

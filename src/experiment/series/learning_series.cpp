@@ -85,8 +85,9 @@ std::vector<GameRecord> runLearning(const LearningConfig& config, PortAllocator&
   if (writer.existing().dropped_partial_row) log << "learn: ignoring a torn last row of " << layout.results() << "\n";
 
   const TeamSetup learner{kLearningTeam, "learn", layout.weights(), config.temperature, config.learning_rate,
-                          (layout.episodes() / "mf_{unum}.csv").string(), {}};
-  const TeamSetup random_team{kRandomTeam, "random", std::nullopt, std::nullopt, std::nullopt, std::string("none"), {}};
+                          (layout.episodes() / "mf_{unum}.csv").string(), {}, std::nullopt};
+  const TeamSetup random_team{kRandomTeam, "random", std::nullopt, std::nullopt, std::nullopt, std::string("none"), {},
+                              std::nullopt};
 
   // Games run in order: each one starts from the weights the previous one left.
   int next = 1;
@@ -100,11 +101,14 @@ std::vector<GameRecord> runLearning(const LearningConfig& config, PortAllocator&
       takeSnapshot(layout, game);
     const std::uint64_t seed = learningSeed(config.seed, game);
     const fs::path dir = gameFolder(config.out, "learn", game);
+    // The learners' decisions of this game (how their choices change as they learn).
+    TeamSetup logged_learner = learner;
+    logged_learner.decision_log = (dir / "decisions" / "mf_{unum}.csv").string();
     std::optional<GameOutcome> outcome;
     for (int attempt = 1; !outcome; ++attempt) {
       fs::remove_all(dir);
       try {
-        outcome = playGame(seriesGameSpec(config.game, learner, random_team, game, seed, dir), ports,
+        outcome = playGame(seriesGameSpec(config.game, logged_learner, random_team, game, seed, dir), ports,
                            [] { return InterruptFlag::raised(); });
       } catch (const GameInterrupted&) {
         throw;
