@@ -74,6 +74,38 @@ TEST(Trainer, HearsTheRefereeOnlyWithItsEarOn) {
   EXPECT_FALSE(anyStartsWith(receiveAll(trainer), "(hear "));
 }
 
+// rcssserver parses a trainer's datagram as soon as it reads it, also inside a synch think phase: a
+// trainer that waits for its answer before the players finish must get it at once, not after the
+// think phase (or the 1250 ms cap). Its (move) acts before the players' commands of that phase.
+TEST(Trainer, IsAnsweredOnArrivalDuringASynchThinkPhase) {
+  TestServer server({"server::synch_mode=true", "server::coach_w_referee=true"});
+  UdpClient player, trainer;
+  player.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(player, "(ok synch_see)");
+  trainer.sendTo("(init (version 19))", server.trainerPort());
+  receiveAll(trainer);
+  for (int k = 0; k < 2; ++k) playerCycle(player);
+  // The player now thinks (it has its (think) and has not sent (done)).
+  receiveUntil(player, "(think)");
+  const auto asked = std::chrono::steady_clock::now();
+  trainer.send("(move (ball) 12.5 -7)");
+  const auto moved = trainer.receive(1000ms);
+  trainer.send("(look)");
+  const auto look = trainer.receive(1000ms);
+  const auto waited = std::chrono::steady_clock::now() - asked;
+  ASSERT_TRUE(moved.has_value()) << "no reply to (move) while a player thinks";
+  EXPECT_EQ(*moved, "(ok move)");
+  ASSERT_TRUE(look.has_value()) << "no reply to (look) while a player thinks";
+  EXPECT_TRUE(look->rfind("(ok look 0 ", 0) == 0) << *look;
+  EXPECT_NE(look->find("((b) 12.5 -7 0 0)"), std::string::npos) << *look;
+  EXPECT_LT(waited, 500ms) << "the replies waited for the think phase";
+  // Nothing was stepped meanwhile: the server still waits for the player's (done).
+  EXPECT_FALSE(player.receive(50ms).has_value());
+  player.send("(done)");
+  const auto next = receiveUntil(player, "(think)");
+  EXPECT_TRUE(anyStartsWith(next, "(sense_body 0 "));
+}
+
 // rcssserver's Stadium::parseOnlineCoachInit / initOnlineCoach replies.
 TEST(OnlineCoach, InitRepliesAsTheRealServer) {
   TestServer server({"server::synch_mode=true"});

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -32,6 +33,34 @@ TEST(MessageBuffer, FormatsLikeOstreamForRandomValues) {
     ASSERT_EQ(formatNumber(v), viaOstream(v)) << v;
     const double q = std::rint(v * 10.0) / 10.0;  // quantised values as sensors print them
     ASSERT_EQ(formatNumber(q), viaOstream(q)) << q;
+  }
+}
+
+// The fast fixed-notation path must agree with ostream where rounding is hardest: six-digit ties,
+// the neighbours of powers of ten, and the quantised steps the sensors print (0.1, 0.01, 0.02 * d).
+TEST(MessageBuffer, FormatsLikeOstreamAtTiesPowersOfTenAndSensorSteps) {
+  for (int e = -5; e <= 6; ++e) {
+    const double p = std::pow(10.0, e);
+    for (double v : {p, std::nextafter(p, 0.0), std::nextafter(p, 1e9), p * 0.9999995, p * 0.99999949, p * 0.99999951,
+                     p * 1.0000005, p * 1.0000015})
+      for (double s : {v, -v}) ASSERT_EQ(formatNumber(s), viaOstream(s)) << s;
+  }
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<long> six_digits(100000, 999999);
+  std::uniform_int_distribution<int> exponent(-9, 4);
+  for (int i = 0; i < 20000; ++i) {
+    // d.ddddd5 * 10^k: a tie at the sixth digit in decimal (not exactly in binary).
+    const double tie = (static_cast<double>(six_digits(rng)) + 0.5) * std::pow(10.0, exponent(rng));
+    ASSERT_EQ(formatNumber(tie), viaOstream(tie)) << tie;
+    ASSERT_EQ(formatNumber(std::nextafter(tie, 0.0)), viaOstream(std::nextafter(tie, 0.0))) << tie;
+  }
+  for (int k = -20000; k <= 20000; ++k) {
+    for (double step : {0.1, 0.01, 0.02, 0.001}) {
+      const double q = std::rint(k * 0.37 / step) * step;
+      ASSERT_EQ(formatNumber(q), viaOstream(q)) << q;
+      const double d = 47.3 * q;  // DISTCHG-like products
+      ASSERT_EQ(formatNumber(d), viaOstream(d)) << d;
+    }
   }
 }
 

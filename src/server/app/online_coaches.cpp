@@ -133,6 +133,7 @@ void ServerApp::initOnlineCoach(const UdpEndpoint& from, std::string_view text) 
   coach->socket = UdpSocket::create(io_);
   if (auto e = coach->socket->bind(opt_.host, 0)) return olcoach_socket_->queue("(error connection_failed)", from);
   coach->peer = from;
+  coach->socket->connectTo(from);
   coach->side = *side;
   coach->version = init.version;
   const Side s = *side;

@@ -203,7 +203,11 @@ void ServerApp::step() {
   profile_.step_s += secondsSince(t0);
   t0 = Clock::now();
   sendSensors();
-  if (!sim_.serverParam().synch_mode) flushAll();  // synch mode: beginThink() adds (think) and flushes
+  // Every client's messages go out in one burst after all are built (one sendmmsg per client),
+  // instead of each client's as soon as it is built: the receivers are then woken once and stay
+  // busy, rather than being woken (a cross-core interrupt on a VM) by each client's messages.
+  // Measured: about 60 us less server CPU per cycle with 22 clients.
+  flushAll();
   profile_.sensors_s += secondsSince(t0);
   ++profile_.cycles;
 }
@@ -238,12 +242,11 @@ void ServerApp::sendSensors() {
       c->socket->queue(buffer_.view(), c->peer);
     }
     if (synch) {
-      // The think goes out with this client's sensors at once (one sendmmsg), so the client can
-      // start while the server still builds the others' messages.
+      // The think is queued behind this client's sensors; all go out after the last message is
+      // built (see step()).
       c->done = false;
       c->waited = active;
       if (active) c->socket->queue("(think)", c->peer);
-      c->socket->flush();
     }
   }
   thinks_sent_ = synch;

@@ -75,6 +75,7 @@ void ServerApp::onInitPort(const UdpEndpoint& from, std::string_view bytes) {
     return;
   }
   client->peer = from;
+  client->socket->connectTo(from);
   poller_.add(client->socket, [this, index](const UdpEndpoint&, std::string_view b) { onPlayerDatagram(index, b); });
   clients_[static_cast<std::size_t>(index)] = std::move(client);
   client_of_peer_[from] = index;
@@ -149,11 +150,6 @@ void ServerApp::executePlayer(int index, std::string_view bytes) {
 }
 
 void ServerApp::executePending() {
-  if (trainer_ && !trainer_->pending.empty()) {
-    auto pending = std::move(trainer_->pending);
-    trainer_->pending.clear();
-    for (const std::string& d : pending) executeTrainer(d);
-  }
   for (std::size_t i = 0; i < clients_.size(); ++i) {
     if (!clients_[i] || clients_[i]->pending.empty()) continue;
     auto pending = std::move(clients_[i]->pending);
@@ -194,6 +190,7 @@ void ServerApp::onTrainerPort(const UdpEndpoint& from, std::string_view bytes) {
     return;
   }
   t->peer = from;
+  t->socket->connectTo(from);
   t->version = initVersion(text, 19.0);
   poller_.add(t->socket, [this](const UdpEndpoint&, std::string_view b) { onTrainerDatagram(b); });
   trainer_ = std::move(t);
@@ -202,13 +199,12 @@ void ServerApp::onTrainerPort(const UdpEndpoint& from, std::string_view bytes) {
   sendParameters(*trainer_, static_cast<int>(trainer_->version));
 }
 
+// Executed and answered on arrival in both modes, as rcssserver does (its synch loop parses every
+// datagram as it is read): a trainer that waits for (ok ...) or a (look) before the players finish
+// their think phase must not stall. Players' commands of the same think phase are only executed at
+// its end, so a trainer command always acts before them: the order stays deterministic.
 void ServerApp::onTrainerDatagram(std::string_view bytes) {
   if (!trainer_ || bytes.empty()) return;
-  if (sim_.serverParam().synch_mode) {
-    trainer_->pending.emplace_back(bytes);
-    if (endsThinkPhase(withoutTerminator(bytes))) trainer_->done = true;
-    return;
-  }
   executeTrainer(bytes);
 }
 

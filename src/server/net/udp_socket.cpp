@@ -5,6 +5,8 @@
 #include <sys/socket.h>
 #include <sys/uio.h>
 
+#include <cerrno>
+
 namespace pg::server {
 
 std::optional<std::string> UdpSocket::bind(const std::string& host, int port) {
@@ -33,13 +35,15 @@ int UdpSocket::localPort() const {
   return ec ? 0 : ep.port();
 }
 
-void UdpSocket::send(std::string_view text, const UdpEndpoint& to) {
-  if (!socket_.is_open()) return;
-  flush();  // keep the order of queued datagrams
-  out_.assign(text);
-  out_.push_back('\0');
+void UdpSocket::connectTo(const UdpEndpoint& peer) {
   boost::system::error_code ec;
-  socket_.send_to(boost::asio::buffer(out_), to, 0, ec);
+  socket_.connect(peer, ec);
+  if (!ec) connected_to_ = peer;
+}
+
+void UdpSocket::send(std::string_view text, const UdpEndpoint& to) {
+  queue(text, to);
+  flush();
 }
 
 void UdpSocket::queue(std::string_view text, const UdpEndpoint& to) {
@@ -54,24 +58,37 @@ void UdpSocket::queue(std::string_view text, const UdpEndpoint& to) {
 void UdpSocket::flush() {
   if (queued_ends_.empty()) return;
   if (socket_.is_open()) {
-    std::vector<mmsghdr> msgs(queued_ends_.size());
-    std::vector<iovec> iov(queued_ends_.size());
+    const std::size_t count = queued_ends_.size();
+    msgs_.resize(count);
+    iov_.resize(count);
+    // A connected socket sends to its peer without an address (and so without a route lookup).
+    const bool to_peer = connected_to_ && *connected_to_ == queued_to_;
     std::size_t begin = 0;
-    for (std::size_t i = 0; i < queued_ends_.size(); ++i) {
-      iov[i].iov_base = queued_.data() + begin;
-      iov[i].iov_len = queued_ends_[i] - begin;
+    for (std::size_t i = 0; i < count; ++i) {
+      iov_[i].iov_base = queued_.data() + begin;
+      iov_[i].iov_len = queued_ends_[i] - begin;
       begin = queued_ends_[i];
-      msgs[i] = mmsghdr{};
-      msgs[i].msg_hdr.msg_iov = &iov[i];
-      msgs[i].msg_hdr.msg_iovlen = 1;
-      msgs[i].msg_hdr.msg_name = queued_to_.data();
-      msgs[i].msg_hdr.msg_namelen = static_cast<socklen_t>(queued_to_.size());
+      msgs_[i] = mmsghdr{};
+      msgs_[i].msg_hdr.msg_iov = &iov_[i];
+      msgs_[i].msg_hdr.msg_iovlen = 1;
+      msgs_[i].msg_hdr.msg_name = to_peer ? nullptr : queued_to_.data();
+      msgs_[i].msg_hdr.msg_namelen = to_peer ? 0 : static_cast<socklen_t>(queued_to_.size());
     }
     std::size_t sent = 0;
-    while (sent < msgs.size()) {
-      const int n = ::sendmmsg(socket_.native_handle(), msgs.data() + sent, static_cast<unsigned>(msgs.size() - sent), 0);
-      if (n <= 0) break;  // the client is gone or the buffer is full: UDP drops, as the real server would
-      sent += static_cast<std::size_t>(n);
+    bool retried = false;
+    while (sent < count) {
+      const int n = ::sendmmsg(socket_.native_handle(), msgs_.data() + sent, static_cast<unsigned>(count - sent), 0);
+      if (n > 0) {
+        sent += static_cast<std::size_t>(n);
+        continue;
+      }
+      // A connected socket reports an earlier ICMP "port unreachable" once, on the next send: that
+      // error belongs to an old datagram, so this batch is tried once more.
+      if (n < 0 && errno == ECONNREFUSED && !retried) {
+        retried = true;
+        continue;
+      }
+      break;  // the client is gone or the buffer is full: UDP drops, as the real server would
     }
   }
   queued_.clear();

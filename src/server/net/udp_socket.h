@@ -3,7 +3,9 @@
 // ephemeral port) and sending texts with the terminating NUL byte every rcssserver datagram carries,
 // either at once or queued and sent together with one sendmmsg() (a client's sense_body, see and
 // think of one cycle). Receiving is done by DatagramPoller.
-#include <vector>
+#include <sys/socket.h>
+#include <sys/uio.h>
+
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
 #include <array>
@@ -12,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace pg::server {
 
@@ -30,6 +33,9 @@ class UdpSocket : public std::enable_shared_from_this<UdpSocket> {
   // Binds to host:port. Returns a readable error (e.g. "port 6000 on 127.0.0.1 is already in use").
   std::optional<std::string> bind(const std::string& host, int port);
   int localPort() const;
+  // Connects the socket to its one peer (as rcssserver does with each client's socket): datagrams
+  // to it then skip the kernel's route lookup, and only the peer's datagrams are received.
+  void connectTo(const UdpEndpoint& peer);
 
   int nativeHandle() { return socket_.native_handle(); }
 
@@ -45,10 +51,12 @@ class UdpSocket : public std::enable_shared_from_this<UdpSocket> {
   explicit UdpSocket(boost::asio::io_context& io) : socket_(io) {}
 
   boost::asio::ip::udp::socket socket_;
-  std::string out_;
   std::string queued_;                  // the queued datagrams back to back, each with its NUL
   std::vector<std::size_t> queued_ends_;
   UdpEndpoint queued_to_;
+  std::optional<UdpEndpoint> connected_to_;
+  std::vector<mmsghdr> msgs_;  // reused by flush() (no allocation per send)
+  std::vector<iovec> iov_;
 };
 
 }  // namespace pg::server

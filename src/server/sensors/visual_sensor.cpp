@@ -1,5 +1,6 @@
 #include "server/sensors/visual_sensor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -86,6 +87,8 @@ struct VisualSensor::Observer {
   double neck_rad;
   double head_rad;
   double half_view_rad;
+  Vec2 head_unit;          // the head's direction
+  double cos_view_margin;  // cos of the half view angle plus a margin (see surelyOutOfView)
   Vec2 focus_point;
   bool gaussian;
   double dist_qstep;
@@ -113,6 +116,12 @@ struct VisualSensor::Observer {
   double landmarkDist(double actual, const Vec2& obj, std::mt19937_64& rng) const {
     return observed(actual, (obj - focus_point).norm(), land_qstep, type->land_dist_noise_rate,
                     type->land_focus_dist_noise_rate, rng);
+  }
+  // True only when `rel` (at distance `actual`) is outside the view cone by more than 1e-6 rad: a dot
+  // product instead of atan2 for the many objects behind the observer. The margin is far above the
+  // rounding of either computation, so this never disagrees with the exact test on relativeDir.
+  bool surelyOutOfView(const Vec2& rel, double actual) const {
+    return rel.x() * head_unit.x() + rel.y() * head_unit.y() < actual * cos_view_margin;
   }
   // Direction of a point relative to the head, radians in [-pi, pi].
   double relativeDir(const Vec2& rel) const {
@@ -147,6 +156,8 @@ void VisualSensor::build(const WorldState& world, PlayerId observer, std::mt1993
   self.neck_rad = me.neck_committed * kPi / 180.0;
   self.head_rad = self.body_rad + self.neck_rad;
   self.half_view_rad = viewAngleDeg(me, sp_) * 0.5 * kPi / 180.0;
+  self.head_unit = Vec2(std::cos(self.head_rad), std::sin(self.head_rad));
+  self.cos_view_margin = std::cos(std::min(self.half_view_rad + 1.0e-6, kPi));
   const double focus_dir = self.head_rad + me.focus_dir * kPi / 180.0;
   self.focus_point = me.pos + Vec2(me.focus_dist * std::cos(focus_dir), me.focus_dist * std::sin(focus_dir));
   self.gaussian = me.gaussian_see;
@@ -171,6 +182,7 @@ void VisualSensor::addLandmarks(const Observer& self, std::mt19937_64& rng, Mess
   for (std::size_t i = 0; i < marks.size(); ++i) {
     const Vec2 rel = marks[i].position - self.pos;
     const double actual = rel.norm();
+    if (actual > sp_.visible_distance && self.surelyOutOfView(rel, actual)) continue;  // not seen, not felt
     const double ang = self.relativeDir(rel);
     const bool in_view = std::fabs(ang) < self.half_view_rad && actual < max_dist;
     if (!in_view && actual > sp_.visible_distance) continue;
@@ -217,6 +229,8 @@ void VisualSensor::addPlayer(const Observer& self, const WorldState& world, cons
                              std::mt19937_64& rng, MessageBuffer& out) const {
   const Vec2 rel = other.pos - self.pos;
   const double actual = rel.norm();
+  // Neither seen nor felt; only the Gaussian model draws a number (kept for the draw order).
+  if (!self.gaussian && actual > sp_.visible_distance && self.surelyOutOfView(rel, actual)) return;
   const double ang = self.relativeDir(rel);
   const double noisy = self.movingDist(actual, other.pos, rng);
   const bool in_view = std::fabs(ang) < self.half_view_rad && actual < self.type->player_max_observation_length;
