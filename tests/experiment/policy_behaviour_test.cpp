@@ -74,5 +74,30 @@ TEST(PolicyBehaviour, CountsAndMeansOverEveryGameOfTheSeries) {
   EXPECT_NE(md.find("| 5 | 2 | 1.5 | 33 % | 50 % | 50 % | -5.0 | 40.0 | 0.80 |"), std::string::npos) << md;
 }
 
+TEST(PolicyBehaviour, LearningBehaviourPerGameInGameOrder) {
+  const TempDir dir;
+  writeLog(dir.path() / "games/learn_002/decisions/mf_6.csv",
+           "10,11,pass,1,0,0,-40,0,0.1,10,10,10,2,8\n11,11,pass,4,0,0,-20,0,0.1,10,10,10,2,8\n");
+  writeLog(dir.path() / "games/learn_001/decisions/mf_6.csv",
+           "10,11,pass,10,0,0,20,0,0.1,10,5,9,2,9\n12,11,dribble,6,0,0,0,0,0.1,10,5,9,2,9\n");
+  writeLog(dir.path() / "games/eval_001/decisions/mf_6.csv", "10,11,dribble,6,0,0,0,0,1,10,5,9,2,9\n");
+  const BehaviourFigure figure =
+      drawLearningBehaviour(dir.path(), dir.path() / "figures", dir.path() / "learning_behaviour.png");
+  ASSERT_FALSE(figure.written.empty());
+  std::ifstream in(dir.path() / "figures" / "learning_behaviour.csv");
+  std::string header, first, second, extra;
+  std::getline(in, header);
+  std::getline(in, first);
+  std::getline(in, second);
+  EXPECT_EQ(header, "game,decisions,dribble_share,forward_pass_share,goalkeeper_pass_share,mean_pass_gain_x");
+  EXPECT_EQ(first, "1,2,0.5000,1.0000,0.0000,20.00");
+  EXPECT_EQ(second, "2,2,0.0000,0.0000,0.5000,-30.00");
+  EXPECT_FALSE(std::getline(in, extra));  // the evaluation game is not a learning game
+  if (figure.written.size() == 2) {
+    EXPECT_GT(fs::file_size(dir.path() / "learning_behaviour.png"), 1000u);
+  }
+  EXPECT_FALSE(drawLearningBehaviour(dir.path() / "none", dir.path() / "f2", dir.path() / "x.png").notes.empty());
+}
+
 }  // namespace
 }  // namespace pg::experiment

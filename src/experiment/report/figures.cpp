@@ -53,6 +53,16 @@ std::string gnuplotPngTerminal() {
   return terminal;
 }
 
+std::string gnuplotPngHeader(const std::string& terminal, const fs::path& png) {
+  return terminalLine(terminal) + "set output " + quoted(png) + "\n";
+}
+
+bool runGnuplotScript(const std::string& script, const fs::path& figure_dir, const std::string& name) {
+  const fs::path file = figure_dir / (name + ".gp");
+  writeFileAtomically(file, script);
+  return runGnuplot({file.string()}, figure_dir / "gnuplot.log");
+}
+
 FigureResult drawLearningFigures(const fs::path& episode_dir, const fs::path& figure_dir, const fs::path& fig2,
                                  const fs::path& fig3, int fig3_unum) {
   FigureResult result;

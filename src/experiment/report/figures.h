@@ -20,4 +20,11 @@ FigureResult drawLearningFigures(const std::filesystem::path& episode_dir, const
 // "pngcairo" when this gnuplot has it, else "png"; empty when gnuplot cannot be run.
 std::string gnuplotPngTerminal();
 
+// The first lines of a gnuplot script for a 1000x650 PNG on `terminal` (from gnuplotPngTerminal).
+std::string gnuplotPngHeader(const std::string& terminal, const std::filesystem::path& png);
+
+// Writes `script` to <figure_dir>/<name>.gp and runs gnuplot on it; true when gnuplot succeeded
+// (its output goes to <figure_dir>/gnuplot.log).
+bool runGnuplotScript(const std::string& script, const std::filesystem::path& figure_dir, const std::string& name);
+
 }  // namespace pg::experiment

@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "experiment/logs/decision_log.h"
+#include "experiment/report/figures.h"
+#include "experiment/util/files.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
@@ -39,21 +41,79 @@ std::string mean(double sum, long count) { return count > 0 ? fixed(sum / static
 
 }  // namespace
 
-PolicyBehaviour summarizeDecisions(const fs::path& eval_dir) {
+PolicyBehaviour summarizeGameDecisions(const fs::path& game_dir) {
   PolicyBehaviour b;
   std::error_code error;
-  for (const auto& game : fs::directory_iterator(eval_dir / "games", error)) {
-    const fs::path decisions = game.path() / "decisions";
-    if (!fs::is_directory(decisions, error)) continue;
-    bool any = false;
-    for (const auto& file : fs::directory_iterator(decisions, error)) {
-      if (file.path().extension() != ".csv") continue;
-      for (const DecisionRow& d : readDecisionLog(file.path())) add(b, d);
-      any = true;
-    }
-    if (any) ++b.games;
+  const fs::path decisions = game_dir / "decisions";
+  if (!fs::is_directory(decisions, error)) return b;
+  for (const auto& file : fs::directory_iterator(decisions, error)) {
+    if (file.path().extension() != ".csv") continue;
+    for (const DecisionRow& d : readDecisionLog(file.path())) add(b, d);
+    b.games = 1;
   }
   return b;
+}
+
+PolicyBehaviour summarizeDecisions(const fs::path& eval_dir) {
+  PolicyBehaviour total;
+  std::error_code error;
+  for (const auto& game : fs::directory_iterator(eval_dir / "games", error)) {
+    const PolicyBehaviour b = summarizeGameDecisions(game.path());
+    total.games += b.games;
+    total.decisions += b.decisions;
+    total.dribbles += b.dribbles;
+    total.passes += b.passes;
+    total.forward_passes += b.forward_passes;
+    total.goalkeeper_passes += b.goalkeeper_passes;
+    total.advance_sum += b.advance_sum;
+    total.length_sum += b.length_sum;
+    total.probability_sum += b.probability_sum;
+  }
+  return total;
+}
+
+BehaviourFigure drawLearningBehaviour(const fs::path& run, const fs::path& figure_dir, const fs::path& png) {
+  BehaviourFigure result;
+  // games/learn_001 ... in game order (the folder names sort as the games).
+  std::map<std::string, fs::path> games;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(run / "games", error))
+    if (entry.path().filename().string().rfind("learn_", 0) == 0) games[entry.path().filename().string()] = entry.path();
+  std::ostringstream csv;
+  csv << "game,decisions,dribble_share,forward_pass_share,goalkeeper_pass_share,mean_pass_gain_x\n";
+  int rows = 0;
+  for (const auto& [name, dir] : games) {
+    const PolicyBehaviour b = summarizeGameDecisions(dir);
+    if (b.decisions == 0) continue;
+    const auto ratio = [](long part, long whole) { return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : 0.0; };
+    csv << std::stoi(name.substr(6)) << ',' << b.decisions << ',' << fixed(ratio(b.dribbles, b.decisions), 4) << ','
+        << fixed(ratio(b.forward_passes, b.passes), 4) << ',' << fixed(ratio(b.goalkeeper_passes, b.passes), 4) << ','
+        << (b.passes > 0 ? fixed(b.advance_sum / static_cast<double>(b.passes), 2) : std::string("0")) << '\n';
+    ++rows;
+  }
+  if (rows == 0) {
+    result.notes.push_back("no decision logs in the learning games: no learning_behaviour.png");
+    return result;
+  }
+  fs::create_directories(figure_dir);
+  const fs::path data = figure_dir / "learning_behaviour.csv";
+  writeFileAtomically(data, csv.str());
+  result.written.push_back(data);
+  const std::string terminal = gnuplotPngTerminal();
+  if (terminal.empty()) return result;
+  const std::string d = "'" + data.string() + "'";
+  const std::string script =
+      gnuplotPngHeader(terminal, png) +
+      "set title 'Choices of the learning midfielders per learning game'\nset xlabel 'learning game'\n"
+      "set ylabel '%'\nset yrange [0:100]\nset key top right\nset grid\nset datafile separator ','\n"
+      "plot " + d + " skip 1 using 1:($4*100) with linespoints lw 2 title 'passes forward', " + d +
+      " skip 1 using 1:($5*100) with linespoints lw 2 title 'passes to the goalkeeper', " + d +
+      " skip 1 using 1:($3*100) with linespoints lw 2 title 'dribbles'\n";
+  if (runGnuplotScript(script, figure_dir, "learning_behaviour"))
+    result.written.push_back(png);
+  else
+    result.notes.push_back("gnuplot failed on learning_behaviour.gp, see " + (figure_dir / "gnuplot.log").string());
+  return result;
 }
 
 std::string policyBehaviourMarkdown(const std::map<int, PolicyBehaviour>& by_n) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace pg::experiment {
 
@@ -23,7 +24,21 @@ struct PolicyBehaviour {
 // Reads <eval_dir>/games/*/decisions/mf_*.csv. Throws std::runtime_error for a malformed log.
 PolicyBehaviour summarizeDecisions(const std::filesystem::path& eval_dir);
 
+// The same summary for one game folder (<game_dir>/decisions/mf_*.csv).
+PolicyBehaviour summarizeGameDecisions(const std::filesystem::path& game_dir);
+
 // A markdown table, one row per N; rows without decisions say so.
 std::string policyBehaviourMarkdown(const std::map<int, PolicyBehaviour>& by_n);
+
+struct BehaviourFigure {
+  std::vector<std::filesystem::path> written;  // the CSV, and the PNG when gnuplot could draw it
+  std::vector<std::string> notes;
+};
+
+// How the learning midfielders' choices changed over the learning games (games/learn_NNN/decisions):
+// <figure_dir>/learning_behaviour.csv (game, decisions, dribble, forward and goalkeeper shares, mean
+// pass gain) and `png` (the three shares in % against the game).
+BehaviourFigure drawLearningBehaviour(const std::filesystem::path& run, const std::filesystem::path& figure_dir,
+                                      const std::filesystem::path& png);
 
 }  // namespace pg::experiment

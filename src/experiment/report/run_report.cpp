@@ -41,6 +41,8 @@ std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>
   const fs::path fig3 = run / "fig3.png";
   const FigureResult figures = drawLearningFigures(LearningLayout(run).episodes(), run / "figures", fig2, fig3);
   notes.insert(notes.end(), figures.notes.begin(), figures.notes.end());
+  const BehaviourFigure behaviour = drawLearningBehaviour(run, run / "figures", run / "learning_behaviour.png");
+  notes.insert(notes.end(), behaviour.notes.begin(), behaviour.notes.end());
 
   std::ostringstream md;
   md << "# Table 1: evaluation after N learning games\n\n"
@@ -56,6 +58,7 @@ std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>
         "goalkeeper, the mean gain in x of a pass (negative: backwards), and the mean probability of the chosen "
         "action (1: deterministic; 1/|A| for uniform random).\n\n"
      << policyBehaviourMarkdown(behaviour_by_n) << "\n"
+     << "How these choices changed while learning: learning_behaviour.png (data: figures/learning_behaviour.csv).\n\n"
      << "Figures: fig2.png (r50 per midfielder), fig3.png (w1..w5 of midfielder 8); data in figures/.\n";
   if (!notes.empty()) {
     md << "\nNotes:\n";
@@ -66,6 +69,7 @@ std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>
   written.push_back(run / "table1.md");
   written.push_back(run / "table1.csv");
   written.insert(written.end(), figures.written.begin(), figures.written.end());
+  written.insert(written.end(), behaviour.written.begin(), behaviour.written.end());
   for (const auto& note : notes) log << "report: " << note << "\n";
   return written;
 }
