@@ -16,16 +16,21 @@ using namespace std::chrono_literals;
 using testing::TestServer;
 
 // Deterministic commands: one forward of each team kicks off and keeps kicking; the others run about.
+// They depend on the game time only, never on how many think phases a player saw: before the
+// kick-off that number depends on when it connected relative to the server's pre-game phases (a
+// matter of wall-clock timing, e.g. on a loaded machine), so the players only move while the clock
+// stands at 0.
 std::string script(const ScriptedPlayer& p, int think) {
   if (think == 0) {
     if (p.unum == 10) return "(move -0.6 0)";
     return "(move " + std::to_string(-5 - 3 * p.unum) + " " + std::to_string(-20 + 4 * p.unum) + ")";
   }
-  // Kick only from cycle 3 on, so that the kick-off mode is recorded before play_on.
   const int time = p.last_sense_body.size() > 12 ? std::atoi(p.last_sense_body.c_str() + 12) : 0;
+  if (time == 0) return "";
+  // Kick only from cycle 3 on, so that the kick-off mode is recorded before play_on.
   if (p.unum == 10 && time >= 3)
-    return think % 3 == 0 ? "(dash 70)" : "(kick 60 " + std::to_string((think * 37) % 90 - 45) + ")";
-  switch ((think + p.unum) % 4) {
+    return time % 3 == 0 ? "(dash 70)" : "(kick 60 " + std::to_string((time * 37) % 90 - 45) + ")";
+  switch ((time + p.unum) % 4) {
     case 0: return "(dash 100)";
     case 1: return "(turn " + std::to_string(15 * p.unum - 80) + ")";
     case 2: return "(dash 60 " + std::to_string(10 * p.unum) + ")(turn_neck 20)";

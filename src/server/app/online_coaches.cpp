@@ -130,7 +130,7 @@ void ServerApp::initOnlineCoach(const UdpEndpoint& from, std::string_view text) 
   auto& slot = olcoaches_[static_cast<std::size_t>(sideIndex(*side))];
   if (slot) return olcoach_socket_->queue("(error already_have_coach)", from);
   auto coach = std::make_unique<OnlineCoach>();
-  coach->socket = UdpSocket::create(io_);
+  coach->socket = UdpSocket::create();
   if (auto e = coach->socket->bind(opt_.host, 0)) return olcoach_socket_->queue("(error connection_failed)", from);
   coach->peer = from;
   coach->socket->connectTo(from);

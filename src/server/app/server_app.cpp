@@ -35,9 +35,9 @@ ServerApp::~ServerApp() = default;
 
 std::optional<std::string> ServerApp::start() {
   const ServerParam& sp = sim_.serverParam();
-  init_socket_ = UdpSocket::create(io_);
-  trainer_socket_ = UdpSocket::create(io_);
-  olcoach_socket_ = UdpSocket::create(io_);
+  init_socket_ = UdpSocket::create();
+  trainer_socket_ = UdpSocket::create();
+  olcoach_socket_ = UdpSocket::create();
   if (auto e = init_socket_->bind(opt_.host, sp.port)) return e;
   if (auto e = trainer_socket_->bind(opt_.host, sp.coach_port)) return e;
   if (auto e = olcoach_socket_->bind(opt_.host, sp.olcoach_port)) return e;
@@ -106,7 +106,11 @@ void ServerApp::poll(Clock::time_point deadline, bool stop_when_all_done) {
 }
 
 // Runs ready Asio handlers without blocking: this is how the signal_set's SIGINT/SIGTERM arrive.
+// At most every few milliseconds: each run is a system call, and a synch cycle takes well under one.
 void ServerApp::deliverSignals() {
+  const auto now = Clock::now();
+  if (now - signals_polled_ < std::chrono::milliseconds(5)) return;
+  signals_polled_ = now;
   io_.poll();
   if (io_.stopped()) io_.restart();
 }

@@ -145,6 +145,7 @@ class ServerApp final : public CycleLoop {
   bool finalized_ = false;
   std::atomic<bool> stop_requested_{false};
   int consecutive_missed_ = 0;
+  Clock::time_point signals_polled_{};  // last deliverSignals() that ran the io_context
   bool thinks_sent_ = false;  // sendSensors() already sent this cycle's (think)s
   std::string final_rcg_, final_rcl_;
   MessageBuffer buffer_;

@@ -67,7 +67,7 @@ void ServerApp::onInitPort(const UdpEndpoint& from, std::string_view bytes) {
   const int index = id.index();
   if (clients_[static_cast<std::size_t>(index)]) dropClient(index);  // a reconnect replaces the old client
   auto client = std::make_unique<Client>();
-  client->socket = UdpSocket::create(io_);
+  client->socket = UdpSocket::create();
   if (auto e = client->socket->bind(opt_.host, 0)) {
     err_ << "soccer_server: cannot open a client socket: " << *e << '\n';
     sim_.disconnect(id);
@@ -184,7 +184,7 @@ void ServerApp::onTrainerPort(const UdpEndpoint& from, std::string_view bytes) {
     return;
   }
   auto t = std::make_unique<Trainer>();
-  t->socket = UdpSocket::create(io_);
+  t->socket = UdpSocket::create();
   if (auto e = t->socket->bind(opt_.host, 0)) {
     trainer_socket_->queue("(error connection_failed)", from);
     return;

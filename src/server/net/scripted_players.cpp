@@ -23,6 +23,7 @@ std::optional<std::string> ScriptedPlayers::connect(int port, const std::string&
       if (!m) return "welcome of " + team + " #" + std::to_string(i + 1) + " incomplete";
       if (*m == "(ok synch_see)") break;
     }
+    p->client.connectToServer();  // from now on it talks to its server socket only
     players_.push_back(std::move(p));
   }
   return std::nullopt;

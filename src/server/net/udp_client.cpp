@@ -38,6 +38,22 @@ void UdpClient::sendTo(std::string_view text, int port, bool terminate) {
   ::sendto(fd_, out.data(), out.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
 }
 
+void UdpClient::send(std::string_view text, bool terminate) {
+  if (!connected_) return sendTo(text, server_port_, terminate);
+  out_.assign(text);
+  if (terminate) out_.push_back('\0');
+  ::send(fd_, out_.data(), out_.size(), 0);
+}
+
+void UdpClient::connectToServer() {
+  if (fd_ < 0 || server_port_ == 0) return;
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  to.sin_port = htons(static_cast<std::uint16_t>(server_port_));
+  connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&to), sizeof to) == 0;
+}
+
 std::optional<std::string> UdpClient::receive(std::chrono::milliseconds timeout) {
   if (fd_ < 0) return std::nullopt;
   pollfd p{fd_, POLLIN, 0};

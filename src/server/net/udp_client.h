@@ -24,7 +24,10 @@ class UdpClient {
   // Sends text (+ NUL unless `terminate` is false) to 127.0.0.1:port.
   void sendTo(std::string_view text, int port, bool terminate = true);
   // Sends to the port the last reply came from (the client's own server socket).
-  void send(std::string_view text, bool terminate = true) { sendTo(text, server_port_, terminate); }
+  void send(std::string_view text, bool terminate = true);
+  // Connects the socket to its server socket (after the init reply): sends then skip the route
+  // lookup, and only that socket's datagrams are received. For clients that talk to nothing else.
+  void connectToServer();
 
   // Next datagram without its trailing NUL, or nullopt after `timeout`. Records the source port.
   std::optional<std::string> receive(std::chrono::milliseconds timeout);
@@ -40,6 +43,8 @@ class UdpClient {
   int fd_ = -1;
   int server_port_ = 0;
   int last_source_port_ = 0;
+  bool connected_ = false;
+  std::string out_;
   char buffer_[9000];
 };
 

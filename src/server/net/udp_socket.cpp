@@ -1,44 +1,52 @@
 #include "server/net/udp_socket.h"
 
-#include <boost/asio/buffer.hpp>
-#include <boost/asio/ip/address.hpp>
+#include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/uio.h>
+#include <unistd.h>
+
+#include <boost/asio/ip/address.hpp>
+#include <cstring>
 
 #include <cerrno>
 
 namespace pg::server {
+
+UdpSocket::~UdpSocket() { close(); }
 
 std::optional<std::string> UdpSocket::bind(const std::string& host, int port) {
   boost::system::error_code ec;
   const auto address = boost::asio::ip::make_address(host, ec);
   if (ec) return "'" + host + "' is not an IP address";
   const UdpEndpoint local(address, static_cast<unsigned short>(port));
-  socket_.open(local.protocol(), ec);
-  if (ec) return "cannot open a UDP socket: " + ec.message();
-  socket_.bind(local, ec);
-  if (ec) {
-    socket_.close();
-    if (ec == boost::asio::error::address_in_use)
-      return "UDP port " + std::to_string(port) + " on " + host + " is already in use";
-    return "cannot bind UDP port " + std::to_string(port) + " on " + host + ": " + ec.message();
+  close();
+  fd_ = ::socket(local.protocol().family(), SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd_ < 0) return std::string("cannot open a UDP socket: ") + std::strerror(errno);
+  if (::bind(fd_, local.data(), static_cast<socklen_t>(local.size())) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (error == EADDRINUSE) return "UDP port " + std::to_string(port) + " on " + host + " is already in use";
+    return "cannot bind UDP port " + std::to_string(port) + " on " + host + ": " + std::strerror(error);
   }
   // A deep receive buffer so that 22 clients' bursts are never dropped.
-  socket_.set_option(boost::asio::socket_base::receive_buffer_size(1 << 20), ec);
-  socket_.set_option(boost::asio::socket_base::send_buffer_size(1 << 20), ec);
+  const int size = 1 << 20;
+  ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &size, sizeof size);
+  ::setsockopt(fd_, SOL_SOCKET, SO_SNDBUF, &size, sizeof size);
   return std::nullopt;
 }
 
 int UdpSocket::localPort() const {
-  boost::system::error_code ec;
-  const auto ep = socket_.local_endpoint(ec);
-  return ec ? 0 : ep.port();
+  sockaddr_storage local{};
+  socklen_t len = sizeof local;
+  if (fd_ < 0 || ::getsockname(fd_, reinterpret_cast<sockaddr*>(&local), &len) != 0) return 0;
+  if (local.ss_family == AF_INET) return ntohs(reinterpret_cast<const sockaddr_in&>(local).sin_port);
+  if (local.ss_family == AF_INET6) return ntohs(reinterpret_cast<const sockaddr_in6&>(local).sin6_port);
+  return 0;
 }
 
 void UdpSocket::connectTo(const UdpEndpoint& peer) {
-  boost::system::error_code ec;
-  socket_.connect(peer, ec);
-  if (!ec) connected_to_ = peer;
+  if (fd_ >= 0 && ::connect(fd_, peer.data(), static_cast<socklen_t>(peer.size())) == 0) connected_to_ = peer;
 }
 
 void UdpSocket::send(std::string_view text, const UdpEndpoint& to) {
@@ -57,7 +65,7 @@ void UdpSocket::queue(std::string_view text, const UdpEndpoint& to) {
 
 void UdpSocket::flush() {
   if (queued_ends_.empty()) return;
-  if (socket_.is_open()) {
+  if (fd_ >= 0) {
     const std::size_t count = queued_ends_.size();
     msgs_.resize(count);
     iov_.resize(count);
@@ -77,7 +85,7 @@ void UdpSocket::flush() {
     std::size_t sent = 0;
     bool retried = false;
     while (sent < count) {
-      const int n = ::sendmmsg(socket_.native_handle(), msgs_.data() + sent, static_cast<unsigned>(count - sent), 0);
+      const int n = ::sendmmsg(fd_, msgs_.data() + sent, static_cast<unsigned>(count - sent), 0);
       if (n > 0) {
         sent += static_cast<std::size_t>(n);
         continue;
@@ -96,9 +104,10 @@ void UdpSocket::flush() {
 }
 
 void UdpSocket::close() {
-  boost::system::error_code ec;
+  if (fd_ < 0) return;
   flush();
-  socket_.close(ec);
+  ::close(fd_);
+  fd_ = -1;
 }
 
 }  // namespace pg::server

@@ -1,15 +1,13 @@
 #pragma once
-// One UDP socket on an asio io_context, as the server uses it: bound to a host and port (0 = a fresh
-// ephemeral port) and sending texts with the terminating NUL byte every rcssserver datagram carries,
-// either at once or queued and sent together with one sendmmsg() (a client's sense_body, see and
-// think of one cycle). Receiving is done by DatagramPoller.
+// One UDP socket as the server uses it: bound to a host and port (0 = a fresh ephemeral port) and
+// sending texts with the terminating NUL byte every rcssserver datagram carries, either at once or
+// queued and sent together with one sendmmsg() (a client's sense_body, see and think of one cycle).
+// Receiving is done by DatagramPoller. A plain descriptor, not an asio socket: asio would add every
+// socket to its own epoll set, and each datagram in or out would then also wake that set.
 #include <sys/socket.h>
 #include <sys/uio.h>
 
-#include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
-#include <array>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,15 +18,15 @@ namespace pg::server {
 
 using UdpEndpoint = boost::asio::ip::udp::endpoint;
 
-class UdpSocket : public std::enable_shared_from_this<UdpSocket> {
+class UdpSocket {
  public:
   // The largest datagram read (rcssserver's MaxMesg); longer ones are truncated by the kernel.
   static constexpr std::size_t kMaxDatagram = 8192;
-  using Handler = std::function<void(const UdpEndpoint& from, std::string_view bytes)>;
 
-  static std::shared_ptr<UdpSocket> create(boost::asio::io_context& io) {
-    return std::shared_ptr<UdpSocket>(new UdpSocket(io));
-  }
+  static std::shared_ptr<UdpSocket> create() { return std::shared_ptr<UdpSocket>(new UdpSocket()); }
+  ~UdpSocket();
+  UdpSocket(const UdpSocket&) = delete;
+  UdpSocket& operator=(const UdpSocket&) = delete;
 
   // Binds to host:port. Returns a readable error (e.g. "port 6000 on 127.0.0.1 is already in use").
   std::optional<std::string> bind(const std::string& host, int port);
@@ -37,7 +35,7 @@ class UdpSocket : public std::enable_shared_from_this<UdpSocket> {
   // to it then skip the kernel's route lookup, and only the peer's datagrams are received.
   void connectTo(const UdpEndpoint& peer);
 
-  int nativeHandle() { return socket_.native_handle(); }
+  int nativeHandle() const { return fd_; }
 
   // Sends text + NUL; errors (client gone) are ignored as UDP has no connection to lose.
   void send(std::string_view text, const UdpEndpoint& to);
@@ -45,12 +43,12 @@ class UdpSocket : public std::enable_shared_from_this<UdpSocket> {
   void queue(std::string_view text, const UdpEndpoint& to);
   void flush();
   void close();
-  bool isOpen() const { return socket_.is_open(); }
+  bool isOpen() const { return fd_ >= 0; }
 
  private:
-  explicit UdpSocket(boost::asio::io_context& io) : socket_(io) {}
+  UdpSocket() = default;
 
-  boost::asio::ip::udp::socket socket_;
+  int fd_ = -1;
   std::string queued_;                  // the queued datagrams back to back, each with its NUL
   std::vector<std::size_t> queued_ends_;
   UdpEndpoint queued_to_;
