@@ -18,6 +18,7 @@ add_library(experiment
   series/evaluation_series.cpp
   report/table1.cpp
   report/policy_behaviour.cpp
+  report/choice_rewards.cpp
   report/figures.cpp
   report/run_report.cpp
   cli/command_line.cpp

@@ -30,14 +30,16 @@ TEST(DecisionLog, ReadsRowsByColumnNameAndSkipsATornLastLine) {
   EXPECT_EQ(rows[0].passer, Vec2(-10, 5));
   EXPECT_EQ(rows[0].target, Vec2(20, -35));
   EXPECT_DOUBLE_EQ(rows[0].probability, 0.97);
+  EXPECT_EQ(rows[0].heuristics, (std::array<double, 5>{10, 8, 9, 2, 10}));
   EXPECT_TRUE(rows[1].dribble);
   // A column order other than ours is read by name.
-  std::ofstream(file) << "action,cycle,receiver,passer_x,passer_y,target_x,target_y,probability\n"
-                      << "dribble,7,8,1,2,1,2,0.25\n";
+  std::ofstream(file) << "action,u5,u4,u3,u2,u1,cycle,receiver,passer_x,passer_y,target_x,target_y,probability\n"
+                      << "dribble,9,2,8,7,10,7,8,1,2,1,2,0.25\n";
   const auto reordered = readDecisionLog(file);
   ASSERT_EQ(reordered.size(), 1u);
   EXPECT_EQ(reordered[0].cycle, 7);
   EXPECT_TRUE(reordered[0].dribble);
+  EXPECT_EQ(reordered[0].heuristics, (std::array<double, 5>{10, 7, 8, 2, 9}));
 }
 
 TEST(DecisionLog, MalformedLinesAndMissingColumnsAreErrors) {

@@ -13,9 +13,13 @@
 namespace pg::experiment {
 namespace {
 
-enum Column { kCycle, kAction, kReceiver, kPasserX, kPasserY, kTargetX, kTargetY, kProbability, kColumnCount };
+enum Column {
+  kCycle, kAction, kReceiver, kPasserX, kPasserY, kTargetX, kTargetY, kProbability, kU1, kU2, kU3, kU4, kU5,
+  kColumnCount
+};
 constexpr std::array<std::string_view, kColumnCount> kNames = {
-    "cycle", "action", "receiver", "passer_x", "passer_y", "target_x", "target_y", "probability"};
+    "cycle", "action", "receiver", "passer_x", "passer_y", "target_x", "target_y", "probability",
+    "u1", "u2", "u3", "u4", "u5"};
 
 using Positions = std::array<std::size_t, kColumnCount>;
 
@@ -34,7 +38,7 @@ Positions columnPositions(const std::vector<std::string_view>& header, const std
 std::optional<DecisionRow> parseRow(const std::vector<std::string_view>& fields, const Positions& at) {
   const auto field = [&](Column c) { return at[c] < fields.size() ? trimField(fields[at[c]]) : std::string_view(); };
   std::array<double, kColumnCount> v{};
-  for (Column c : {kCycle, kReceiver, kPasserX, kPasserY, kTargetX, kTargetY, kProbability})
+  for (Column c : {kCycle, kReceiver, kPasserX, kPasserY, kTargetX, kTargetY, kProbability, kU1, kU2, kU3, kU4, kU5})
     if (!parseDouble(field(c), v[c])) return std::nullopt;
   const std::string_view action = field(kAction);
   if (action != "pass" && action != "dribble") return std::nullopt;
@@ -45,6 +49,7 @@ std::optional<DecisionRow> parseRow(const std::vector<std::string_view>& fields,
   row.passer = Vec2(v[kPasserX], v[kPasserY]);
   row.target = Vec2(v[kTargetX], v[kTargetY]);
   row.probability = v[kProbability];
+  for (std::size_t j = 0; j < row.heuristics.size(); ++j) row.heuristics[j] = v[kU1 + j];
   return row;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The midfielders' decision logs that evaluation games write (games/eval_NNN/decisions/mf_<unum>.csv,
 // one row per pass decision, see src/learning/decision_log.h), read back for the report.
+#include <array>
 #include <filesystem>
 #include <vector>
 
@@ -15,6 +16,7 @@ struct DecisionRow {
   Vec2 passer{0.0, 0.0};
   Vec2 target{0.0, 0.0};  // own frame: + x is towards the opponent goal
   double probability = 0.0;
+  std::array<double, 5> heuristics{};  // U1..U5 of the chosen action
 };
 
 // Reads the columns by header name. A torn last line is skipped; a malformed line elsewhere or a

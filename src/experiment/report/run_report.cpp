@@ -1,8 +1,12 @@
 #include "experiment/report/run_report.h"
 
+#include <array>
+#include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "experiment/report/choice_rewards.h"
 #include "experiment/report/figures.h"
 #include "experiment/report/policy_behaviour.h"
 #include "experiment/report/table1.h"
@@ -15,6 +19,47 @@ namespace pg::experiment {
 namespace fs = std::filesystem;
 
 fs::path evaluationFolder(const fs::path& run, int n) { return run / "eval" / std::to_string(n); }
+
+namespace {
+
+// w1..w5 from a weights file's "weights ..." line (the format of src/learning/weights_store).
+std::optional<std::array<double, 5>> readWeightsLine(const fs::path& file) {
+  std::istringstream in(readTextFile(file));
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key != "weights") continue;
+    std::array<double, 5> w{};
+    for (double& v : w)
+      if (!(words >> v)) return std::nullopt;
+    return w;
+  }
+  return std::nullopt;
+}
+
+std::string checkpointWeightsMarkdown(const fs::path& run, const std::vector<int>& checkpoints) {
+  std::ostringstream md;
+  md << "| N | midfielder | w1 | w2 | w3 | w4 | w5 |\n|---|---|---|---|---|---|---|\n";
+  int rows = 0;
+  for (const int n : checkpoints) {
+    for (int unum = 6; unum <= 9; ++unum) {
+      const auto w = readWeightsLine(LearningLayout(run).checkpoint(n) / ("midfielder_" + std::to_string(unum) + ".weights"));
+      if (!w) continue;
+      md << "| " << n << " | " << unum;
+      for (double v : *w) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.4f", v);
+        md << " | " << text;
+      }
+      md << " |\n";
+      ++rows;
+    }
+  }
+  return rows > 0 ? md.str() : "No checkpoint weights yet.\n";
+}
+
+}  // namespace
 
 std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>& checkpoints, std::ostream& log) {
   std::map<int, std::vector<GameRecord>> by_n;
@@ -52,6 +97,9 @@ std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>
         "team's. The interval is the 95 % Wilson score interval of the win rate; p is the exact one-sided binomial "
         "probability of at least that many wins if each game were won at our N = 0 win rate.\n\n"
      << table1Markdown(rows) << "\n"
+     << "Figures: fig2.png (r50 per midfielder), fig3.png (w1..w5 of midfielder 8); data in figures/.\n\n"
+     << "## The weights at the checkpoints\n\n"
+     << checkpointWeightsMarkdown(run, checkpoints) << "\n"
      << "## What the evaluated midfielders chose\n\n"
      << "From the decision logs of the evaluation games (games/eval_NNN/decisions/mf_UNUM.csv): the share of "
         "decisions that were dribbles, of passes that went forward (towards the opponent goal) and to the "
@@ -59,7 +107,11 @@ std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>
         "action (1: deterministic; 1/|A| for uniform random).\n\n"
      << policyBehaviourMarkdown(behaviour_by_n) << "\n"
      << "How these choices changed while learning: learning_behaviour.png (data: figures/learning_behaviour.csv).\n\n"
-     << "Figures: fig2.png (r50 per midfielder), fig3.png (w1..w5 of midfielder 8); data in figures/.\n";
+     << "## Which choices kept the ball while learning\n\n"
+     << "Every decision of the learning games with the reward r = -1/L of the possession episode it was made in. "
+        "Since r < 0 always, REINFORCE raises w_j when the choices with a higher U_j come with a higher r (a longer "
+        "possession), so a positive correlation below means w_j tends to grow.\n\n"
+     << choiceRewardsMarkdown(analyseChoiceRewards(run));
   if (!notes.empty()) {
     md << "\nNotes:\n";
     for (const auto& note : notes) md << "- " << note << "\n";
