@@ -5,10 +5,13 @@
 # the cycles missed by slow players and the score.
 #
 # Usage: bench/team/run_team_game.sh [--build DIR] [--half-time SECONDS] [--seed N] [--keep]
-#                                    [player options...]   (e.g. --policy random; default: learn)
+#                                    [--record-player N FILE] [player options...]
+#                                    (player options e.g. --policy random; default: learn)
 #   --build      build folder holding bin/soccer_server and bin/player (default: build)
 #   --half-time  server::half_time in seconds (default 300 = 3000 cycles, a full 6000-cycle game)
 #   --keep       keep the temporary folder (server output, .rcg, player logs, weights)
+#   --record-player N FILE  relay left player N through bench/team/player_replay.py record, which
+#                writes what the server sent it (and what it sent) to FILE, for player_replay.py replay
 # The midfielders' weights go into the temporary folder, never into the project's weights/.
 # Then the figures of bench/team/game_stats (score, passes, shots, set plays, player errors) when
 # $build/bin/game_stats is built; STATS_TSV=FILE also appends them as one tab-separated line.
@@ -18,13 +21,16 @@ build=$root/build
 half_time=300
 seed=1
 keep=0
+record_unum=
+record_file=
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build=${2:?--build needs a folder}; shift 2 ;;
     --half-time) half_time=${2:?--half-time needs seconds}; shift 2 ;;
     --seed) seed=${2:?--seed needs a number}; shift 2 ;;
     --keep) keep=1; shift ;;
-    --help) sed -n 2,12p "$0"; exit 0 ;;
+    --record-player) record_unum=${2:?--record-player needs N FILE}; record_file=${3:?--record-player needs N FILE}; shift 3 ;;
+    --help) sed -n 2,15p "$0"; exit 0 ;;
     *) break ;;
   esac
 done
@@ -62,6 +68,27 @@ done
 [ -n "$port" ] || { echo "run_team_game: the server did not start:" >&2; cat "$work/server.err" >&2; exit 1; }
 
 export PLAYER_BIN=$build/bin/player LOG_ROOT=$work/logs
+if [ -n "$record_unum" ]; then
+  # The left team's players start in number order; the wrapper counts them and relays number N.
+  case "$record_file" in /*) ;; *) record_file=$PWD/$record_file ;; esac
+  cat > "$work/record_player.sh" <<EOF
+#!/usr/bin/env bash
+args=("\$@")
+if [[ " \$* " == *" --team Left "* ]]; then
+  n=\$(( \$(ls "$work/left-starts" 2>/dev/null | wc -l) + 1 ))
+  mkdir -p "$work/left-starts" && touch "$work/left-starts/\$n"
+  if [ "\$n" -eq "$record_unum" ]; then
+    python3 "$root/bench/team/player_replay.py" record --server-port "$port" --port-file "$work/relay.port" \\
+      --out "$record_file" &
+    for _ in \$(seq 200); do [ -s "$work/relay.port" ] && break; sleep 0.01; done
+    for i in "\${!args[@]}"; do [ "\${args[\$i]}" = "--port" ] && args[\$((i + 1))]=\$(cat "$work/relay.port"); done
+  fi
+fi
+exec "$build/bin/player" "\${args[@]}"
+EOF
+  chmod +x "$work/record_player.sh"
+  PLAYER_BIN=$work/record_player.sh
+fi
 "$root/scripts/start_team.sh" -h 127.0.0.1 -p "$port" -t Left --seed "$seed" --weights "$work/weights-left" "$@" \
   > "$work/left.out" 2>&1 &
 left_pid=$!

@@ -55,7 +55,7 @@ int PlayerAgent::run() {
     }
     if (datagram) {
       last_receive_ = now;
-      handle(parser_.parse(*datagram));
+      handleDatagram(*datagram);
     } else if (now - last_receive_ > silence) {
       std::cerr << "player " << wm_.unum() << ": no message from the server for " << options_.server_timeout_s
                 << " s, exiting\n";
@@ -86,7 +86,7 @@ bool PlayerAgent::connect() {
     while (!initialised_ && !init_error_ && !connection_.stopRequested() && Clock::now() < until) {
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
       if (auto datagram = connection_.receive(std::max(left, std::chrono::milliseconds(1))))
-        handle(parser_.parse(*datagram));
+        handleDatagram(*datagram);
     }
   }
   if (!initialised_) {
@@ -114,6 +114,12 @@ void PlayerAgent::setUpAfterInit() {
       std::cerr << "player " << wm_.unum() << ": learning disabled: " << e.what() << "\n";
     }
   }
+}
+
+void PlayerAgent::handleDatagram(std::string_view datagram) {
+  SensorMessage message = parser_.parse(datagram);
+  handle(message);
+  parser_.recycle(std::move(message));  // the next see reuses its lists
 }
 
 void PlayerAgent::handle(const SensorMessage& message) {
@@ -214,9 +220,10 @@ void PlayerAgent::act(bool with_done) {
   if (commands.body.kind == BodyCommand::Kind::Kick && !commands.say)
     commands.say = std::string(kKickSay);
   wm_.recordCommand(commands);
-  std::string datagram = commands.toWire();
-  if (with_done) datagram += "(done)";
-  if (!datagram.empty()) connection_.send(datagram);
+  datagram_.clear();
+  commands.appendWire(datagram_);
+  if (with_done) datagram_ += "(done)";
+  if (!datagram_.empty()) connection_.send(datagram_);
   if (log_.enabled(LogLevel::Debug)) log(LogLevel::Debug, describe(intent, commands));
 }
 

@@ -36,6 +36,7 @@ class PlayerAgent {
 
   bool connect();
   void setUpAfterInit();
+  void handleDatagram(std::string_view datagram);
   void handle(const SensorMessage& message);
   void onBodySense(const BodySense& body);
   void onSee();
@@ -67,6 +68,7 @@ class PlayerAgent {
   bool sensed_ = false;               // at least one sense_body arrived
   Clock::time_point last_receive_;
   std::optional<Clock::time_point> see_deadline_;
+  std::string datagram_;  // the commands of the cycle, reused
   PlayMode last_mode_ = PlayMode::Unknown;
   int cycles_in_mode_ = 0;
 };

@@ -1,43 +1,81 @@
 #include "worldmodel/command.h"
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 
 namespace pg {
 
-std::string formatWireNumber(double value) {
+void appendWireNumber(std::string& out, double value) {
   if (!std::isfinite(value)) value = 0.0;
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.4f", value);
-  std::string text(buffer);
+  // std::to_chars with a precision gives exactly printf's "%.4f", without its locale and
+  // varargs machinery (this runs for every number of every command the team sends).
+  char buffer[400];  // enough for any finite double in fixed notation
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 4);
+  std::string_view text(buffer, error == std::errc() ? static_cast<std::size_t>(end - buffer) : 0);
   // Trim trailing zeros and a bare point: the server rejects "5." and needs no "5.0000".
-  while (!text.empty() && text.back() == '0') text.pop_back();
-  if (!text.empty() && text.back() == '.') text.pop_back();
+  while (!text.empty() && text.back() == '0') text.remove_suffix(1);
+  if (!text.empty() && text.back() == '.') text.remove_suffix(1);
   if (text == "-0" || text.empty()) text = "0";
+  out.append(text);
+}
+
+std::string formatWireNumber(double value) {
+  std::string text;
+  appendWireNumber(text, value);
   return text;
 }
 
-std::string BodyCommand::toWire() const {
-  const auto n = formatWireNumber;
+void BodyCommand::appendWire(std::string& out) const {
+  const auto n = [&out](double v) { appendWireNumber(out, v); };
   switch (kind) {
-    case Kind::None: return {};
-    case Kind::Dash: return "(dash " + n(power) + " " + n(dir) + ")";
-    case Kind::Turn: return "(turn " + n(power) + ")";
-    case Kind::Kick: return "(kick " + n(power) + " " + n(dir) + ")";
-    case Kind::Catch: return "(catch " + n(dir) + ")";
-    case Kind::Move: return "(move " + n(target.x()) + " " + n(target.y()) + ")";
-    case Kind::Tackle: return "(tackle " + n(power) + (foul ? " on)" : ")");
+    case Kind::None: return;
+    case Kind::Dash: out += "(dash "; n(power); out += ' '; n(dir); break;
+    case Kind::Turn: out += "(turn "; n(power); break;
+    case Kind::Kick: out += "(kick "; n(power); out += ' '; n(dir); break;
+    case Kind::Catch: out += "(catch "; n(dir); break;
+    case Kind::Move: out += "(move "; n(target.x()); out += ' '; n(target.y()); break;
+    case Kind::Tackle: out += "(tackle "; n(power); if (foul) out += " on"; break;
   }
-  return {};
+  out += ')';
+}
+
+std::string BodyCommand::toWire() const {
+  std::string out;
+  appendWire(out);
+  return out;
+}
+
+void CommandSet::appendWire(std::string& out) const {
+  body.appendWire(out);
+  if (turn_neck) {
+    out += "(turn_neck ";
+    appendWireNumber(out, *turn_neck);
+    out += ')';
+  }
+  if (change_view) {
+    out += "(change_view ";
+    out += toString(*change_view);
+    out += ')';
+  }
+  if (say) {
+    out += "(say \"";
+    out += *say;
+    out += "\")";
+  }
+  if (pointto_off) {
+    out += "(pointto off)";
+  } else if (pointto) {
+    out += "(pointto ";
+    appendWireNumber(out, pointto->x());
+    out += ' ';
+    appendWireNumber(out, pointto->y());
+    out += ')';
+  }
 }
 
 std::string CommandSet::toWire() const {
-  std::string out = body.toWire();
-  if (turn_neck) out += "(turn_neck " + formatWireNumber(*turn_neck) + ")";
-  if (change_view) out += "(change_view " + std::string(toString(*change_view)) + ")";
-  if (say) out += "(say \"" + *say + "\")";
-  if (pointto_off) out += "(pointto off)";
-  else if (pointto) out += "(pointto " + formatWireNumber(pointto->x()) + " " + formatWireNumber(pointto->y()) + ")";
+  std::string out;
+  appendWire(out);
   return out;
 }
 

@@ -26,6 +26,7 @@ struct BodyCommand {
   static BodyCommand tackle(double angle, bool foul = false) { return {Kind::Tackle, angle, 0.0, Vec2::Zero(), foul}; }
   bool empty() const { return kind == Kind::None; }
   std::string toWire() const;  // "(dash 100 0)" etc.; empty for None
+  void appendWire(std::string& out) const;  // the same, appended (no allocation once `out` has room)
 };
 
 // Everything for one cycle. turn_neck is relative to the body; it may be combined with any body command.
@@ -39,9 +40,12 @@ struct CommandSet {
 
   // The datagram body without "(done)": "(dash 100 0)(turn_neck 30)(change_view narrow)".
   std::string toWire() const;
+  void appendWire(std::string& out) const;  // the same, appended (the player reuses one buffer)
 };
 
-// Formats a number the way the server accepts it (no "5." form, no exponent for ordinary values).
+// Formats a number the way the server accepts it: printf's "%.4f" without trailing zeros and
+// point (no "5." form, no exponent), "0" for -0 and for non-finite values.
 std::string formatWireNumber(double value);
+void appendWireNumber(std::string& out, double value);
 
 }  // namespace pg

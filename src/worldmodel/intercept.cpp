@@ -9,19 +9,33 @@ namespace {
 
 constexpr int kMaxHorizon = 200;  // longer horizons are cut to this (a ball stops within ~100 cycles)
 
-// Distance covered by k full dashes straight ahead from rest, for k = 0..n (the server's order: accel,
-// speed clamp, move, decay).
-void dashDistances(const PlayerType& type, const ServerParam& sp, int n, std::array<double, kMaxHorizon + 1>& out) {
-  const double accel = std::min(sp.max_dash_power * type.dash_power_rate * type.effort_max, sp.player_accel_max);
-  double speed = 0.0, covered = 0.0;
-  out[0] = 0.0;
-  for (int k = 1; k <= n; ++k) {
-    speed = std::min(speed + accel, type.player_speed_max);
-    covered += speed;
-    speed *= type.player_decay;
-    out[static_cast<std::size_t>(k)] = covered;
+// Distance covered by k full dashes straight ahead from rest (the server's order: accel, speed clamp,
+// move, decay), extended only as far as the caller's loop gets: most estimates end within a few cycles.
+class DashDistances {
+ public:
+  DashDistances(const PlayerType& type, const ServerParam& sp)
+      : accel_(std::min(sp.max_dash_power * type.dash_power_rate * type.effort_max, sp.player_accel_max)),
+        speed_max_(type.player_speed_max),
+        decay_(type.player_decay) {
+    covered_[0] = 0.0;
   }
-}
+  // Distance after k dashes, 0 <= k <= kMaxHorizon.
+  double operator()(int k) {
+    while (computed_ < k) {
+      speed_ = std::min(speed_ + accel_, speed_max_);
+      total_ += speed_;
+      speed_ *= decay_;
+      covered_[static_cast<std::size_t>(++computed_)] = total_;
+    }
+    return covered_[static_cast<std::size_t>(k)];
+  }
+
+ private:
+  double accel_, speed_max_, decay_;
+  double speed_ = 0.0, total_ = 0.0;
+  int computed_ = 0;
+  std::array<double, kMaxHorizon + 1> covered_;
+};
 
 }  // namespace
 
@@ -42,8 +56,7 @@ int turnCyclesNeeded(double angle_diff_deg, double speed, const PlayerType& type
 InterceptResult estimateIntercept(const InterceptInput& who, const PlayerType& type, const ServerParam& sp,
                                   const Vec2& ball_pos, const Vec2& ball_vel, int max_cycles) {
   max_cycles = std::clamp(max_cycles, 0, kMaxHorizon);
-  std::array<double, kMaxHorizon + 1> dash;
-  dashDistances(type, sp, max_cycles, dash);
+  DashDistances dash(type, sp);
   const double speed = who.vel.norm();
   Vec2 ball = ball_pos, bvel = ball_vel;
   Vec2 drift = who.pos, pvel = who.vel;  // where the player drifts to without any command
@@ -60,7 +73,7 @@ InterceptResult estimateIntercept(const InterceptInput& who, const PlayerType& t
     if (gap <= 0.0) return {t, ball};
     // At least one dash is needed; without a known body at least one turn as well.
     const int min_turns = who.body ? 0 : 1;
-    if (t - min_turns <= 0 || dash[static_cast<std::size_t>(t - min_turns)] < gap) continue;
+    if (t - min_turns <= 0 || dash(t - min_turns) < gap) continue;
     int turns = 1;
     if (who.body) {
       const double angle = (directionOf(to_ball) - *who.body).abs();
@@ -69,7 +82,7 @@ InterceptResult estimateIntercept(const InterceptInput& who, const PlayerType& t
       turns = turnCyclesNeeded(angle, speed, type, sp, tolerance);
     }
     const int dashes = t - turns;
-    if (dashes > 0 && dash[static_cast<std::size_t>(dashes)] >= gap) return {t, ball};
+    if (dashes > 0 && dash(dashes) >= gap) return {t, ball};
   }
   InterceptResult result;
   result.ball_pos = ball;

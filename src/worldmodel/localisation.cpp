@@ -18,7 +18,8 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <vector>
+#include <array>
+#include <span>
 
 #include "common/field/landmarks.h"
 
@@ -29,6 +30,7 @@ struct FlagObservation {
   Vec2 pos;      // landmark in our frame
   double dist;
   double dir;    // degrees, relative to head
+  double dist_sigma;  // distSigma(dist), computed once per see rather than per Gauss-Newton step
 };
 
 double distSigma(double d) {
@@ -59,11 +61,11 @@ bool beyondLine(const Vec2& pos, const LineGeometry& g) {
   return (pos - g.mid).dot(unitVector(g.outward)) > 0.0;
 }
 
-Vec2 meanPosition(const std::vector<FlagObservation>& flags, AngleDeg head) {
+Vec2 meanPosition(std::span<const FlagObservation> flags, AngleDeg head) {
   Vec2 sum = Vec2::Zero();
   double weight = 0.0;
   for (const auto& f : flags) {
-    const double w = 1.0 / (distSigma(f.dist) * distSigma(f.dist) + std::pow(f.dist * kDirSigmaRad, 2));
+    const double w = 1.0 / (f.dist_sigma * f.dist_sigma + std::pow(f.dist * kDirSigmaRad, 2));
     sum += w * (f.pos - polar(f.dist, head + AngleDeg(f.dir)));
     weight += w;
   }
@@ -99,7 +101,7 @@ std::optional<PoseEstimate> fromFlagPair(const FlagObservation& a, const FlagObs
 }
 
 // Gauss-Newton on (x, y, head) over all flags; `line_head` adds a prior on the head when a line was seen.
-PoseEstimate refine(PoseEstimate start, const std::vector<FlagObservation>& flags, std::optional<AngleDeg> line_head) {
+PoseEstimate refine(PoseEstimate start, std::span<const FlagObservation> flags, std::optional<AngleDeg> line_head) {
   Eigen::Vector3d x(start.pos.x(), start.pos.y(), start.head.radians());
   const double line_sigma = 0.5 / std::sqrt(3.0) * kRadPerDeg;
   Eigen::Matrix3d normal = Eigen::Matrix3d::Identity();
@@ -110,7 +112,7 @@ PoseEstimate refine(PoseEstimate start, const std::vector<FlagObservation>& flag
       const double dx = f.pos.x() - x(0), dy = f.pos.y() - x(1);
       const double r2 = std::max(dx * dx + dy * dy, 1e-6), r = std::sqrt(r2);
       // distance residual
-      const double sd = distSigma(f.dist);
+      const double sd = f.dist_sigma;
       const Eigen::Vector3d jd(-dx / r, -dy / r, 0.0);  // d(predicted dist)/d(x, y, h)
       const double rd = f.dist - r;
       normal += jd * jd.transpose() / (sd * sd);
@@ -153,12 +155,16 @@ Vec2 seenToVelocity(const Vec2& self_vel, AngleDeg head, double dist, double dir
 
 std::optional<PoseEstimate> estimatePose(const VisualObservation& see, const SideFrame& frame,
                                          std::optional<AngleDeg> head_hint) {
-  std::vector<FlagObservation> flags;
-  flags.reserve(see.landmarks.size());
+  // On the stack: a see names each landmark at most once (a longer list is cut, never overrun).
+  std::array<FlagObservation, kLandmarkCount> flag_store;
+  std::size_t flag_count = 0;
   for (const auto& seen : see.landmarks) {
     if (seen.index < 0 || seen.index >= kLandmarkCount || seen.dist <= 0.0) continue;
-    flags.push_back({frame.toLocal(landmarks()[static_cast<std::size_t>(seen.index)].position), seen.dist, seen.dir});
+    if (flag_count == flag_store.size()) break;
+    flag_store[flag_count++] = {frame.toLocal(landmarks()[static_cast<std::size_t>(seen.index)].position), seen.dist,
+                                seen.dir, distSigma(seen.dist)};
   }
+  const std::span<const FlagObservation> flags(flag_store.data(), flag_count);
 
   std::optional<AngleDeg> line_head;
   if (!see.lines.empty() && see.lines.front().index >= 0 && see.lines.front().index < 4) {

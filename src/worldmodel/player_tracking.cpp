@@ -28,20 +28,14 @@ bool shouldBeSeen(const Vec2& self_pos, AngleDeg head, ViewWidth width, const Ve
   return angleBetween(directionOf(d), head) < viewAngleDeg(width) * 0.5 - 5.0;
 }
 
-struct Sighting {
-  const SeenPlayer* seen;
-  TeamRelation team;
-  Vec2 pos;
-  int track = -1;
-};
-
 }  // namespace
 
 void WorldModel::updatePlayersFromSee(const VisualObservation& see) {
   const AngleDeg head = self_.head();
   const int now = see.time;
 
-  std::vector<Sighting> sightings;
+  std::vector<Sighting>& sightings = sightings_;
+  sightings.clear();
   for (const SeenPlayer& seen : see.players) {
     if (seen.dist < 0.0) continue;
     TeamRelation team = TeamRelation::Unknown;
@@ -49,7 +43,8 @@ void WorldModel::updatePlayersFromSee(const VisualObservation& see) {
     if (team == TeamRelation::Ours && seen.unum == self_.unum) continue;
     sightings.push_back({&seen, team, self_.pos + polar(seen.dist, head + AngleDeg(seen.dir))});
   }
-  std::vector<bool> taken(players_.size(), false);
+  std::vector<char>& taken = taken_;
+  taken.assign(players_.size(), 0);
 
   // 1. exact identity
   for (Sighting& s : sightings) {
@@ -57,12 +52,13 @@ void WorldModel::updatePlayersFromSee(const VisualObservation& see) {
     for (std::size_t i = 0; i < players_.size(); ++i)
       if (!taken[i] && players_[i].team == s.team && players_[i].unum == s.seen->unum) {
         s.track = static_cast<int>(i);
-        taken[i] = true;
+        taken[i] = 1;
         break;
       }
   }
   // 2. nearest compatible pairs within the gates
-  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;  // distance, sighting, track
+  auto& pairs = pairs_;  // distance, sighting, track
+  pairs.clear();
   for (std::size_t k = 0; k < sightings.size(); ++k) {
     const Sighting& s = sightings[k];
     if (s.track >= 0) continue;
@@ -84,7 +80,7 @@ void WorldModel::updatePlayersFromSee(const VisualObservation& see) {
   for (const auto& [d, k, i] : pairs) {
     if (sightings[k].track >= 0 || taken[i]) continue;
     sightings[k].track = static_cast<int>(i);
-    taken[i] = true;
+    taken[i] = 1;
   }
   // 3. new tracks
   for (Sighting& s : sightings) {
@@ -92,7 +88,7 @@ void WorldModel::updatePlayersFromSee(const VisualObservation& see) {
     Player fresh;
     fresh.track_id = next_track_id_++;
     players_.push_back(fresh);
-    taken.push_back(true);
+    taken.push_back(1);
     s.track = static_cast<int>(players_.size()) - 1;
   }
 

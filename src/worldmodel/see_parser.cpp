@@ -1,4 +1,5 @@
 // Reader for (see TIME OBJ*) in the v13-v19 high-quality grammar (spec 6.1).
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -100,7 +101,21 @@ std::optional<MalformedMessage> readPlayer(const Node& name, const ObjectValues&
   return std::nullopt;
 }
 
-std::optional<MalformedMessage> readObject(const Node& object, VisualObservation& out) {
+// landmarkIndex(), searched from `hint` on: a see lists its flags in the table's (emission) order, so
+// the next flag is usually just after the last one. Names are unique, so the answer is the same.
+std::optional<int> landmarkIndexFrom(std::string_view name, int& hint) {
+  const auto& table = landmarks();
+  for (int k = 0; k < kLandmarkCount; ++k) {
+    const int i = (hint + k) % kLandmarkCount;
+    if (table[static_cast<std::size_t>(i)].name == name) {
+      hint = (i + 1) % kLandmarkCount;
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<MalformedMessage> readObject(const Node& object, VisualObservation& out, int& landmark_hint) {
   if (!object.isList() || object.size() < 2) return malformed("object is not a list", object);
   const Node name = object.first();
   if (!name.isList() || !name.first().isAtom()) return malformed("object without a name", object);
@@ -140,7 +155,7 @@ std::optional<MalformedMessage> readObject(const Node& object, VisualObservation
     return std::nullopt;
   }
   if (kind == "f" || kind == "g") {
-    const auto index = landmarkIndex(*joined);
+    const auto index = landmarkIndexFrom(*joined, landmark_hint);
     if (!index) return malformed("unknown landmark", name);
     SeenLandmark f;
     f.index = *index;
@@ -157,13 +172,25 @@ std::optional<MalformedMessage> readObject(const Node& object, VisualObservation
 
 }  // namespace
 
-SensorMessage parseSee(sexp::Node message) {
+SensorMessage parseSee(sexp::Node message) { return parseSee(message, VisualObservation{}); }
+
+SensorMessage parseSee(sexp::Node message, VisualObservation&& reuse) {
   const auto time = message.child(1).toInt();
   if (!time) return MalformedMessage{"see: missing time"};
-  VisualObservation out;
+  VisualObservation out = std::move(reuse);
   out.time = static_cast<int>(*time);
+  out.landmarks.clear();
+  out.close_landmarks.clear();
+  out.lines.clear();
+  out.ball.reset();
+  out.players.clear();
+  // One allocation per list at most (a see holds up to ~60 objects), none when `reuse` had room.
+  const std::size_t objects = message.size() > 2 ? message.size() - 2 : 0;
+  out.landmarks.reserve(objects);
+  out.players.reserve(std::min<std::size_t>(objects, 22));
+  int landmark_hint = 0;
   for (Node object = message.child(2); object.valid(); object = object.next())
-    if (auto error = readObject(object, out)) return *error;
+    if (auto error = readObject(object, out, landmark_hint)) return *error;
   return out;
 }
 

@@ -74,6 +74,10 @@ std::string_view toString(ViewWidth width) {
   return "normal";
 }
 
+void SensorParser::recycle(SensorMessage&& used) {
+  if (auto* see = std::get_if<VisualObservation>(&used)) spare_see_ = std::move(*see);
+}
+
 SensorMessage SensorParser::parse(std::string_view datagram) {
   while (!datagram.empty() && (datagram.back() == '\0' || datagram.back() == '\n')) datagram.remove_suffix(1);
   if (auto error = document_.parse(datagram))
@@ -83,7 +87,7 @@ SensorMessage SensorParser::parse(std::string_view datagram) {
   if (!message.isList() || !message.first().isAtom()) return MalformedMessage{"message is not a named list"};
   const std::string_view head = message.head();
 
-  if (head == "see") return parseSee(message);
+  if (head == "see") return parseSee(message, std::move(spare_see_));
   if (head == "sense_body") return parseSenseBody(message);
   if (head == "hear") return parseHear(message);
   if (head == "think") return ThinkMessage{};

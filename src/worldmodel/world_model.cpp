@@ -160,6 +160,7 @@ void WorldModel::updateTime(int server_time) {
 
 std::vector<const Player*> WorldModel::teammates() const {
   std::vector<const Player*> out;
+  out.reserve(players_.size());
   for (const Player& p : players_)
     if (p.team == TeamRelation::Ours) out.push_back(&p);
   return out;
@@ -167,6 +168,7 @@ std::vector<const Player*> WorldModel::teammates() const {
 
 std::vector<const Player*> WorldModel::opponents() const {
   std::vector<const Player*> out;
+  out.reserve(players_.size());
   for (const Player& p : players_)
     if (p.team == TeamRelation::Theirs) out.push_back(&p);
   return out;

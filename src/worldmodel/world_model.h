@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "common/geom/side.h"
@@ -163,6 +164,17 @@ class WorldModel {
   bool see_shows_kicker_ = false;  // the see being applied shows a player kicking or tackling
   BallTouch last_touch_;
   int restart_cycle_ = kNeverSeen;  // cycle of the last restart (play mode other than play_on)
+
+  // Scratch lists of updatePlayersFromSee, kept between sees so that a see does not allocate.
+  struct Sighting {
+    const SeenPlayer* seen;
+    TeamRelation team;
+    Vec2 pos;
+    int track = -1;
+  };
+  std::vector<Sighting> sightings_;
+  std::vector<char> taken_;
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs_;  // distance, sighting, track
 };
 
 }  // namespace pg

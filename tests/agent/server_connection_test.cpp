@@ -61,6 +61,29 @@ TEST(ServerConnection, RepliesComeFromThePerClientPortAndLaterCommandsGoThere) {
   EXPECT_EQ(from.port(), client.localPort());
 }
 
+TEST(ServerConnection, QueuedDatagramsComeOneByOneInOrder) {
+  // A synch-mode cycle's sensors arrive together and are read in batches (more than one batch here).
+  ScriptedServer server;
+  ServerConnection client("127.0.0.1", server.well_known.local_endpoint().port());
+  ASSERT_TRUE(client.send("(init T (version 19))"));
+  udp::endpoint client_ep;
+  server.receive(server.well_known, client_ep);
+  for (int i = 0; i < 20; ++i) server.send(server.per_client, "(msg " + std::to_string(i) + ")", client_ep);
+  for (int i = 0; i < 20; ++i) {
+    const auto got = client.receive(1000ms);
+    ASSERT_TRUE(got.has_value()) << i;
+    EXPECT_EQ(*got, "(msg " + std::to_string(i) + ")");
+  }
+  EXPECT_EQ(client.peerPort(), server.per_client.local_endpoint().port());
+  // A datagram of the largest size the server sends (8192 with its NUL) arrives whole.
+  const std::string big(8191, 'x');
+  server.send(server.per_client, big, client_ep);
+  const auto got = client.receive(1000ms);
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->size(), big.size());
+  EXPECT_FALSE(client.receive(10ms).has_value());
+}
+
 TEST(ServerConnection, ReceiveTimesOutWithoutBusyWaiting) {
   ScriptedServer server;
   ServerConnection client("127.0.0.1", server.well_known.local_endpoint().port());
@@ -91,6 +114,15 @@ TEST(ServerConnection, StopSignalEndsAWaitingReceive) {
   EXPECT_TRUE(client.stopRequested());
   EXPECT_LT(std::chrono::steady_clock::now() - start, 3000ms);
   EXPECT_FALSE(client.receive(1000ms).has_value());  // returns at once once stopped
+}
+
+TEST(ServerConnection, StopSignalWhileBusyIsSeenAtTheNextWait) {
+  // A signal that comes while the player computes (not waiting) stays pending and ends the next wait.
+  ScriptedServer server;
+  ServerConnection client("127.0.0.1", server.well_known.local_endpoint().port(), true);
+  ::kill(::getpid(), SIGINT);
+  EXPECT_FALSE(client.receive(5000ms).has_value());
+  EXPECT_TRUE(client.stopRequested());
 }
 
 TEST(ServerConnection, UnknownHostIsAClearError) {

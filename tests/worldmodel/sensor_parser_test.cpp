@@ -57,6 +57,46 @@ TEST(SensorParser, EveryReceivedMessageOfThePhysicsTraceParses) {
   EXPECT_GT(bodies, 500);
 }
 
+// Everything a see says, as text, to compare two readings of it.
+std::string describe(const VisualObservation& v) {
+  std::string out = std::to_string(v.time);
+  const auto num = [&out](double d) { out += ' ' + std::to_string(d); };
+  const auto opt = [&](const std::optional<double>& d) { d ? num(*d) : void(out += " -"); };
+  for (const auto& f : v.landmarks) { out += " F" + std::to_string(f.index); num(f.dist); num(f.dir); opt(f.dist_chg); opt(f.dir_chg); }
+  for (const auto& c : v.close_landmarks) { out += c.goal ? " G" : " C"; num(c.dist); num(c.dir); }
+  for (const auto& l : v.lines) { out += " L" + std::to_string(l.index); num(l.dist); num(l.dir); }
+  if (v.ball) { out += " B"; num(v.ball->dist); num(v.ball->dir); opt(v.ball->dist_chg); opt(v.ball->dir_chg); }
+  for (const auto& p : v.players) {
+    out += " P" + p.team + "/" + std::to_string(p.unum) + (p.goalie ? "g" : "") + (p.kicked ? "k" : "") +
+           (p.tackling ? "t" : "") + (p.close_form ? "c" : "");
+    num(p.dist); num(p.dir); opt(p.dist_chg); opt(p.dir_chg); opt(p.body_dir); opt(p.head_dir); opt(p.point_dir);
+  }
+  return out;
+}
+
+TEST(SensorParser, RecycledSeesReadAsFreshOnes) {
+  // The player hands each used see back (SensorParser::recycle) and the next one is read into its
+  // lists; the result must not depend on what the recycled see held (longer or shorter lists).
+  SensorParser recycling, fresh;
+  int sees = 0;
+  for (const std::string file : {"session-v19.log", "see-samples.log"}) {
+    for (const auto& line : test::readLines(file)) {
+      const auto at = line.find("(see ");
+      if (at == std::string::npos) continue;
+      const std::string text = line.substr(at);
+      SensorMessage reused = recycling.parse(text);
+      const SensorMessage reference = fresh.parse(text);
+      ASSERT_EQ(reused.index(), reference.index()) << text;
+      if (const auto* see = std::get_if<VisualObservation>(&reference)) {
+        EXPECT_EQ(describe(std::get<VisualObservation>(reused)), describe(*see));
+        ++sees;
+      }
+      recycling.recycle(std::move(reused));
+    }
+  }
+  EXPECT_GT(sees, 80);
+}
+
 TEST(SensorParser, ReadsInitAndParameters) {
   SensorParser parser;
   const auto init = std::get<InitReply>(parser.parse("(init r 7 before_kick_off)"));
