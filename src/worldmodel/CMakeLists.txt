@@ -1,6 +1,7 @@
 add_library(worldmodel
   sensor_parser.cpp
   see_parser.cpp
+  see_scanner.cpp
   body_parser.cpp
   hear_parser.cpp
   command.cpp

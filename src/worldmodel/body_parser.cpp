@@ -3,6 +3,7 @@
 #include <string>
 
 #include "worldmodel/sensor_parser.h"
+#include "worldmodel/wire_number.h"
 
 namespace pg {
 namespace {
@@ -18,7 +19,7 @@ struct BodyReader {
     return false;
   }
   bool number(const Node& n, double& target) {
-    const auto v = n.toDouble();
+    const auto v = n.isAtom() ? readWireNumber(n.text()) : std::nullopt;  // = n.toDouble(), faster
     if (!v) return fail("expected a number", n);
     target = *v;
     return true;

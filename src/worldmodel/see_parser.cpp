@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/field/landmarks.h"
+#include "worldmodel/see_scanner.h"
 #include "worldmodel/sensor_parser.h"
 
 namespace pg {
@@ -98,20 +99,6 @@ std::optional<MalformedMessage> readPlayer(const Node& name, const ObjectValues&
     default: return malformed("player with " + std::to_string(v.count) + " values", name);
   }
   out.players.push_back(std::move(p));
-  return std::nullopt;
-}
-
-// landmarkIndex(), searched from `hint` on: a see lists its flags in the table's (emission) order, so
-// the next flag is usually just after the last one. Names are unique, so the answer is the same.
-std::optional<int> landmarkIndexFrom(std::string_view name, int& hint) {
-  const auto& table = landmarks();
-  for (int k = 0; k < kLandmarkCount; ++k) {
-    const int i = (hint + k) % kLandmarkCount;
-    if (table[static_cast<std::size_t>(i)].name == name) {
-      hint = (i + 1) % kLandmarkCount;
-      return i;
-    }
-  }
   return std::nullopt;
 }
 

@@ -1,9 +1,13 @@
+#include "worldmodel/see_scanner.h"
+#include "worldmodel/wire_number.h"
 #include "worldmodel/sensor_parser.h"
 #include "worldmodel/world_model.h"
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <random>
 #include <string>
@@ -95,6 +99,83 @@ TEST(SensorParser, RecycledSeesReadAsFreshOnes) {
     }
   }
   EXPECT_GT(sees, 80);
+}
+
+// The one-pass see reader must agree with the generic one on every see it accepts, accept every
+// see the server sent in the fixtures, and decline whatever the generic reader finds malformed.
+// Damaged copies (characters dropped, replaced, cut off) probe the edges.
+TEST(SeeScanner, AgreesWithTheGenericReader) {
+  std::vector<std::string> sees;
+  for (const std::string file : {"session-v19.log", "see-samples.log"})
+    for (const auto& line : test::readLines(file))
+      if (const auto at = line.find("(see "); at != std::string::npos) sees.push_back(line.substr(at));
+  ASSERT_GT(sees.size(), 100u);
+  sexp::Document document;
+  const auto generic = [&](const std::string& text) -> SensorMessage {
+    if (auto error = document.parse(text)) return MalformedMessage{"unreadable"};
+    return parseSee(document.top());
+  };
+  VisualObservation scanned;
+  for (const auto& text : sees) {
+    ASSERT_TRUE(scanSee(text, scanned)) << text;
+    const SensorMessage reference = generic(text);
+    ASSERT_TRUE(std::holds_alternative<VisualObservation>(reference)) << text;
+    EXPECT_EQ(describe(scanned), describe(std::get<VisualObservation>(reference))) << text;
+  }
+  std::mt19937 rng(7);
+  const char noise[] = "() \"-.0123456789e+abcfglrpbtkBFGP";
+  int accepted = 0, declined = 0;
+  for (int round = 0; round < 20; ++round) {
+    for (const auto& original : sees) {
+      std::string text = original;
+      const int edits = 1 + static_cast<int>(rng() % 3);
+      for (int e = 0; e < edits && !text.empty(); ++e) {
+        const std::size_t at = rng() % text.size();
+        switch (rng() % 3) {
+          case 0: text.erase(at, 1); break;
+          case 1: text[at] = noise[rng() % (sizeof noise - 1)]; break;
+          default: text.resize(at); break;
+        }
+      }
+      const SensorMessage reference = generic(text);
+      if (scanSee(text, scanned)) {
+        ++accepted;
+        ASSERT_TRUE(std::holds_alternative<VisualObservation>(reference)) << text;
+        ASSERT_EQ(describe(scanned), describe(std::get<VisualObservation>(reference))) << text;
+      } else {
+        ++declined;
+      }
+    }
+  }
+  EXPECT_GT(accepted, 100);  // both sides of the comparison were exercised
+  EXPECT_GT(declined, 100);
+}
+
+TEST(WireNumber, IsExactlyTheGenericNumberReader) {
+  std::mt19937_64 rng(11);
+  const auto same = [](const std::string& text) {
+    const auto fast = readWireNumber(text);
+    const auto reference = sexp::parseDouble(text);
+    ASSERT_EQ(fast.has_value(), reference.has_value()) << text;
+    if (fast) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(*fast), std::bit_cast<std::uint64_t>(*reference)) << text;
+    }
+  };
+  for (const char* text : {"0", "-0", "-0.0", "5.", ".5", "-.5", "1e5", "1e-05", "2.5e+3", "", "-", ".", "1..2",
+                           "1-2", "abc", "inf", "nan", "0x10", "123456789012345", "1234567890123456", "0.1",
+                           "99.99", "-180", "0.000000000000001", "9007199254740993", "12.34567890123456789"})
+    same(text);
+  for (int i = 0; i < 200000; ++i) {
+    // Decimals as the server prints them, with 1 to 17 digits and 0 to 16 of them after the point.
+    const int digits = 1 + static_cast<int>(rng() % 17);
+    const int fraction = static_cast<int>(rng() % static_cast<std::uint64_t>(digits));
+    std::string text = rng() % 2 ? "-" : "";
+    for (int d = 0; d < digits; ++d) {
+      if (d == digits - fraction && fraction > 0) text += '.';
+      text += static_cast<char>('0' + rng() % 10);
+    }
+    same(text);
+  }
 }
 
 TEST(SensorParser, ReadsInitAndParameters) {

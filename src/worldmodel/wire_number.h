@@ -1,0 +1,42 @@
+#pragma once
+// Reading the numbers of sensor messages: sexp::parseDouble's result, faster for the usual forms.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+#include "common/sexp/sexp_reader.h"
+
+namespace pg {
+
+// Exactly sexp::parseDouble(text). Plain decimals of at most 15 digits ("-12", "23.4", "0.05") are
+// computed as mantissa / 10^k, which is exact: both are exactly representable doubles and the
+// division rounds correctly, as from_chars does. Everything else goes to sexp::parseDouble.
+inline std::optional<double> readWireNumber(std::string_view text) {
+  static constexpr std::array<double, 16> kPow10{1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                                 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  std::size_t i = 0;
+  const std::size_t n = text.size();
+  const bool negative = n > 0 && text[0] == '-';
+  if (negative) ++i;
+  std::uint64_t mantissa = 0;
+  int digits = 0, fraction = 0;
+  bool point = false;
+  for (; i < n; ++i) {
+    const char c = text[i];
+    if (c >= '0' && c <= '9') {
+      mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
+      ++digits;
+      if (point) ++fraction;
+    } else if (c == '.' && !point) {
+      point = true;
+    } else {
+      return sexp::parseDouble(text);  // an exponent, or not a number at all
+    }
+  }
+  if (digits == 0 || digits > 15) return sexp::parseDouble(text);
+  const double value = static_cast<double>(mantissa) / kPow10[static_cast<std::size_t>(fraction)];
+  return negative ? -value : value;
+}
+
+}  // namespace pg
