@@ -53,13 +53,22 @@ int turnCyclesNeeded(double angle_diff_deg, double speed, const PlayerType& type
 
 // Called for every player each cycle, so the ball and the drift are stepped incrementally (no pow) and
 // the turn estimate (two atan2) is only computed when a straight run could make it at all.
+// Far from the ball, the cycles that surely fail are stepped through without being evaluated: per
+// cycle the ball and the drift move at most their current speeds (both decay) and the run grows by at
+// most player_speed_max, so while gap - j * (ball speed + drift speed + top speed) stays above the
+// run, cycle t + j fails as well. The margin keeps rounding out of it: the answer is the same as
+// evaluating every cycle.
 InterceptResult estimateIntercept(const InterceptInput& who, const PlayerType& type, const ServerParam& sp,
                                   const Vec2& ball_pos, const Vec2& ball_vel, int max_cycles) {
   max_cycles = std::clamp(max_cycles, 0, kMaxHorizon);
   DashDistances dash(type, sp);
   const double speed = who.vel.norm();
+  const double run_step_max = std::max(type.player_speed_max, 0.0);
+  // The bound needs speeds that do not grow (any real parameter set; otherwise evaluate every cycle).
+  const bool can_skip = std::fabs(sp.ball_decay) <= 1.0 && std::fabs(type.player_decay) <= 1.0;
   Vec2 ball = ball_pos, bvel = ball_vel;
   Vec2 drift = who.pos, pvel = who.vel;  // where the player drifts to without any command
+  int surely_fails_until = -1;           // cycles up to this one are known to fail
   for (int t = 0; t <= max_cycles; ++t) {
     if (t > 0) {
       ball += bvel;
@@ -67,13 +76,21 @@ InterceptResult estimateIntercept(const InterceptInput& who, const PlayerType& t
       drift += pvel;
       pvel *= type.player_decay;
     }
+    if (t <= surely_fails_until) continue;
     const Vec2 to_ball = ball - drift;
     const double dist = to_ball.norm();
     const double gap = dist - who.control_radius;
     if (gap <= 0.0) return {t, ball};
     // At least one dash is needed; without a known body at least one turn as well.
     const int min_turns = who.body ? 0 : 1;
-    if (t - min_turns <= 0 || dash(t - min_turns) < gap) continue;
+    if (t - min_turns <= 0) continue;
+    if (const double run = dash(t - min_turns); run < gap) {
+      const double closing = bvel.norm() + pvel.norm() + run_step_max;
+      const double slack = gap - run - 1e-6 * (1.0 + gap);
+      if (can_skip && run >= 0.0 && closing > 0.0 && slack > 2.0 * closing && std::isfinite(slack))
+        surely_fails_until = t + static_cast<int>(std::min(slack / closing - 1.0, 1000.0));
+      continue;
+    }
     int turns = 1;
     if (who.body) {
       const double angle = (directionOf(to_ball) - *who.body).abs();

@@ -1,5 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
 #include "worldmodel/ball_model.h"
 #include "worldmodel/intercept.h"
 
@@ -29,6 +34,81 @@ TEST(BallModel, FirstSpeedForArrivalAndCyclesToTravel) {
   EXPECT_GE(ballTravelDistance(v0, n, 0.94), 20.0 - 1e-9);
   EXPECT_LT(ballTravelDistance(v0, n - 1, 0.94), 20.0);
   EXPECT_EQ(ballCyclesToTravel(60.0, 3.0, 0.94), -1);  // a 3 m/cycle ball stops after 50 m
+}
+
+// The estimate as it was before cycles were skipped: every cycle evaluated. The fast one must give
+// exactly the same answer (cycles and ball position) on random situations, near and far.
+InterceptResult interceptEvaluatingEveryCycle(const InterceptInput& who, const PlayerType& type, const ServerParam& sp,
+                                              const Vec2& ball_pos, const Vec2& ball_vel, int max_cycles) {
+  max_cycles = std::clamp(max_cycles, 0, 200);
+  std::vector<double> dash(static_cast<std::size_t>(max_cycles) + 1, 0.0);
+  const double accel = std::min(sp.max_dash_power * type.dash_power_rate * type.effort_max, sp.player_accel_max);
+  double run_speed = 0.0, covered = 0.0;
+  for (int k = 1; k <= max_cycles; ++k) {
+    run_speed = std::min(run_speed + accel, type.player_speed_max);
+    covered += run_speed;
+    run_speed *= type.player_decay;
+    dash[static_cast<std::size_t>(k)] = covered;
+  }
+  const double speed = who.vel.norm();
+  Vec2 ball = ball_pos, bvel = ball_vel, drift = who.pos, pvel = who.vel;
+  for (int t = 0; t <= max_cycles; ++t) {
+    if (t > 0) {
+      ball += bvel;
+      bvel *= sp.ball_decay;
+      drift += pvel;
+      pvel *= type.player_decay;
+    }
+    const Vec2 to_ball = ball - drift;
+    const double dist = to_ball.norm();
+    const double gap = dist - who.control_radius;
+    if (gap <= 0.0) return {t, ball};
+    const int min_turns = who.body ? 0 : 1;
+    if (t - min_turns <= 0 || dash[static_cast<std::size_t>(t - min_turns)] < gap) continue;
+    int turns = 1;
+    if (who.body) {
+      const double angle = (directionOf(to_ball) - *who.body).abs();
+      const double tolerance = std::max(std::atan2(who.control_radius, dist) * kDegPerRad, 3.0);
+      turns = turnCyclesNeeded(angle, speed, type, sp, tolerance);
+    }
+    const int dashes = t - turns;
+    if (dashes > 0 && dash[static_cast<std::size_t>(dashes)] >= gap) return {t, ball};
+  }
+  InterceptResult result;
+  result.ball_pos = ball;
+  return result;
+}
+
+TEST(Intercept, SkippingHopelessCyclesChangesNoAnswer) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(-60.0, 60.0), y(-40.0, 40.0), v(-3.0, 3.0), pv(-1.0, 1.0),
+      angle(-180.0, 180.0);
+  const ServerParam sp;
+  PlayerType fast = PlayerType::fromServerParam(sp);
+  PlayerType slow = fast;
+  slow.player_speed_max = 0.6;
+  slow.player_decay = 0.3;
+  int found = 0;
+  for (int i = 0; i < 20000; ++i) {
+    InterceptInput who;
+    who.pos = Vec2(x(rng), y(rng));
+    who.vel = Vec2(pv(rng), pv(rng));
+    if (i % 3 != 0) who.body = AngleDeg(angle(rng));
+    who.control_radius = i % 2 ? 1.085 : 1.2;
+    // Balls near the player as well as far, slow and fast.
+    const Vec2 ball = i % 4 == 0 ? who.pos + Vec2(v(rng), v(rng)) : Vec2(x(rng), y(rng));
+    const Vec2 ball_vel = i % 5 == 0 ? Vec2::Zero() : Vec2(v(rng), v(rng));
+    const PlayerType& type = i % 7 == 0 ? slow : fast;
+    const int horizon = i % 11 == 0 ? 200 : 60;
+    const InterceptResult a = estimateIntercept(who, type, sp, ball, ball_vel, horizon);
+    const InterceptResult b = interceptEvaluatingEveryCycle(who, type, sp, ball, ball_vel, horizon);
+    ASSERT_EQ(a.cycles, b.cycles) << i;
+    ASSERT_EQ(a.ball_pos.x(), b.ball_pos.x()) << i;
+    ASSERT_EQ(a.ball_pos.y(), b.ball_pos.y()) << i;
+    found += a.cycles >= 0 ? 1 : 0;
+  }
+  EXPECT_GT(found, 2000);  // reachable and unreachable balls both covered
+  EXPECT_LT(found, 18000);
 }
 
 TEST(Intercept, CloserPlayerIsFaster) {
