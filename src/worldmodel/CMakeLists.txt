@@ -3,6 +3,7 @@ add_library(worldmodel
   see_parser.cpp
   see_scanner.cpp
   body_parser.cpp
+  body_scanner.cpp
   hear_parser.cpp
   command.cpp
   localisation.cpp

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/params/param_io.h"
+#include "worldmodel/body_scanner.h"
 #include "worldmodel/see_scanner.h"
 
 namespace pg {
@@ -83,6 +84,10 @@ SensorMessage SensorParser::parse(std::string_view datagram) {
   while (!datagram.empty() && (datagram.back() == '\0' || datagram.back() == '\n')) datagram.remove_suffix(1);
   // Most datagrams are sees: read the plain ones in one pass, without the generic tree.
   if (datagram.starts_with("(see ") && scanSee(datagram, spare_see_)) return std::move(spare_see_);
+  if (datagram.starts_with("(sense_body ")) {
+    BodySense body;
+    if (scanSenseBody(datagram, body)) return body;
+  }
   if (auto error = document_.parse(datagram))
     return MalformedMessage{"unreadable message at byte " + std::to_string(error->position) + ": " +
                             std::string(error->reason)};

@@ -1,3 +1,4 @@
+#include "worldmodel/body_scanner.h"
 #include "worldmodel/see_scanner.h"
 #include "worldmodel/wire_number.h"
 #include "worldmodel/sensor_parser.h"
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "fixture_lines.h"
@@ -148,6 +150,74 @@ TEST(SeeScanner, AgreesWithTheGenericReader) {
     }
   }
   EXPECT_GT(accepted, 100);  // both sides of the comparison were exercised
+  EXPECT_GT(declined, 100);
+}
+
+std::string describe(const BodySense& b) {
+  std::ostringstream o;
+  o.precision(17);
+  o << b.time << ' ' << b.high_quality << ' ' << static_cast<int>(b.view_width) << ' ' << b.stamina << ' ' << b.effort
+    << ' ' << b.capacity << ' ' << b.speed << ' ' << b.speed_dir << ' ' << b.head_angle << ' ' << b.kick_count << ' '
+    << b.dash_count << ' ' << b.turn_count << ' ' << b.say_count << ' ' << b.turn_neck_count << ' ' << b.catch_count
+    << ' ' << b.move_count << ' ' << b.change_view_count << ' ' << b.change_focus_count << ' ' << b.arm_movable << ' '
+    << b.arm_expires << ' ' << b.pointto_count << ' ' << b.arm_target_dist << ' ' << b.arm_target_dir << ' '
+    << (b.attention_side ? static_cast<int>(*b.attention_side) : -1) << ' ' << b.attention_unum << ' '
+    << b.attention_count << ' ' << b.tackle_expires << ' ' << b.tackle_count << ' ' << b.collided_ball
+    << b.collided_player << b.collided_post << ' ' << b.foul_charged << ' ' << static_cast<int>(b.card) << ' '
+    << b.focus_dist << ' ' << b.focus_dir;
+  return o.str();
+}
+
+// The one-pass sense_body reader against the generic one, as for the see (BodyScanner declines
+// entries it does not know, where the generic reader ignores them).
+TEST(BodyScanner, AgreesWithTheGenericReader) {
+  std::vector<std::string> bodies;
+  for (const std::string file : {"session-v19.log", "physics-noise-off-raw.log"})
+    for (const auto& line : test::readLines(file))
+      if (const auto at = line.find("(sense_body "); at != std::string::npos && line.starts_with("recv")) {
+        std::string text = line.substr(at);
+        while (!text.empty() && (text.back() == '\r' || text.back() == ' ')) text.pop_back();
+        bodies.push_back(text);
+      }
+  ASSERT_GT(bodies.size(), 200u);
+  sexp::Document document;
+  const auto generic = [&](const std::string& text) -> SensorMessage {
+    if (auto error = document.parse(text)) return MalformedMessage{"unreadable"};
+    return parseSenseBody(document.top());
+  };
+  int accepted = 0, declined = 0;
+  BodySense scanned;
+  for (const auto& text : bodies) {
+    const SensorMessage reference = generic(text);
+    if (!std::holds_alternative<BodySense>(reference)) continue;
+    ASSERT_TRUE(scanSenseBody(text, scanned)) << text;
+    EXPECT_EQ(describe(scanned), describe(std::get<BodySense>(reference))) << text;
+  }
+  std::mt19937 rng(9);
+  const char noise[] = "() \"-.0123456789e+abcfglrnoptkv_";
+  for (int round = 0; round < 20; ++round) {
+    for (const auto& original : bodies) {
+      std::string text = original;
+      const int edits = 1 + static_cast<int>(rng() % 3);
+      for (int e = 0; e < edits && !text.empty(); ++e) {
+        const std::size_t at = rng() % text.size();
+        switch (rng() % 3) {
+          case 0: text.erase(at, 1); break;
+          case 1: text[at] = noise[rng() % (sizeof noise - 1)]; break;
+          default: text.resize(at); break;
+        }
+      }
+      const SensorMessage reference = generic(text);
+      if (scanSenseBody(text, scanned)) {
+        ++accepted;
+        ASSERT_TRUE(std::holds_alternative<BodySense>(reference)) << text;
+        ASSERT_EQ(describe(scanned), describe(std::get<BodySense>(reference))) << text;
+      } else {
+        ++declined;
+      }
+    }
+  }
+  EXPECT_GT(accepted, 100);
   EXPECT_GT(declined, 100);
 }
 
