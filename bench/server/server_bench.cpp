@@ -106,10 +106,11 @@ int main(int argc, char** argv) {
               "(threads overlapped) %.0f cycles/s, one core %.0f cycles/s\n",
               per_cycle_server, per_cycle_clients, 1e6 / std::max(per_cycle_server, per_cycle_clients),
               1e6 / (per_cycle_server + per_cycle_clients));
-  std::printf("server thread per cycle (%ld steps): step %.1f us, sensors %.1f us, execute commands %.1f us, "
-              "think-phase wait/receive %.1f us\n",
+  std::printf("server thread per cycle (%ld steps): step %.1f us, sensors %.1f us (of which sending %.1f us), "
+              "execute commands %.1f us, think-phase wait/receive %.1f us\n",
               prof.cycles, 1e6 * prof.step_s / static_cast<double>(prof.cycles),
               1e6 * prof.sensors_s / static_cast<double>(prof.cycles),
+              1e6 * prof.send_s / static_cast<double>(prof.cycles),
               1e6 * prof.execute_s / static_cast<double>(prof.cycles),
               1e6 * prof.wait_s / static_cast<double>(prof.cycles));
   std::printf("%s", out.str().c_str());

@@ -211,7 +211,9 @@ void ServerApp::step() {
   // instead of each client's as soon as it is built: the receivers are then woken once and stay
   // busy, rather than being woken (a cross-core interrupt on a VM) by each client's messages.
   // Measured: about 60 us less server CPU per cycle with 22 clients.
+  const auto sent_from = Clock::now();
   flushAll();
+  profile_.send_s += secondsSince(sent_from);
   profile_.sensors_s += secondsSince(t0);
   ++profile_.cycles;
 }

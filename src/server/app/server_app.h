@@ -32,6 +32,7 @@ namespace pg::server {
 struct ServerProfile {
   double step_s = 0;     // simulation step + referee/auto mode
   double sensors_s = 0;  // building and sending sense_body/hear/see
+  double send_s = 0;     // of which sending (the burst after all are built)
   double execute_s = 0;  // executing received commands
   double wait_s = 0;     // think phases: waiting for and receiving datagrams
   long cycles = 0;
