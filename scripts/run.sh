@@ -38,7 +38,7 @@ echo "run: experiment table1 --out $out --jobs $jobs ${args[*]} ${extra[*]}"
 
 echo
 echo "Outputs in $out:"
-for f in table1.md table1.csv fig2.png fig3.png learn.csv; do
+for f in table1.md table1.csv fig2.png fig3.png learning_behaviour.png learn.csv; do
   [ -e "$out/$f" ] && echo "  $out/$f"
 done
 echo "  $out/eval/<N>/eval.csv (one row per evaluation game), $out/checkpoints/<N>/ (weights after N games)"
