@@ -42,6 +42,6 @@ for f in table1.md table1.csv fig2.png fig3.png learning_behaviour.png learn.csv
   [ -e "$out/$f" ] && echo "  $out/$f"
 done
 echo "  $out/eval/<N>/eval.csv (one row per evaluation game), $out/checkpoints/<N>/ (weights after N games)"
-echo "  $out/episodes/mf_<unum>.csv (episode logs), $out/games/ (game logs .rcg)"
+echo "  $out/episodes/mf_<unum>.csv (episode logs), $out/games/ (game logs .rcg, decisions/ per game)"
 [ -e "$out/table1.md" ] && { echo; cat "$out/table1.md"; }
 exit 0
