@@ -15,7 +15,9 @@ struct KnownPlayer {
   Vec2 pos = Vec2::Zero();
   int last_seen_cycle = 0;
   bool goalie = false;
-  int intercept_cycles = -1;  // -1: unknown or not within the horizon
+  // -1: unknown, not within the horizon, or not computed: situationFrom estimates teammates' intercepts
+  // only where the decision compares them (play on or drop ball, ball known and not kickable by self).
+  int intercept_cycles = -1;
 };
 
 struct Situation {

@@ -47,10 +47,14 @@ Situation situationFrom(const WorldModel& wm, int cycles_in_mode) {
   s.ball_last_touched_by_us = wm.ballLastTouchedByUs();
   s.self_intercept_cycles = wm.selfIntercept().cycles;
   const int now = wm.cycle();
+  // A teammate's intercept estimate is the dearest part of a cycle's thinking, and only the play-on
+  // choice of who goes for the ball (selfInterceptsBall) reads it.
+  const bool intercepts_read =
+      (s.mode == PlayMode::PlayOn || s.mode == PlayMode::DropBall) && s.ball_known && !s.ball_kickable;
   for (const Player* p : wm.teammates()) {
     if (p == nullptr || p->confidence(now) <= 0.0) continue;
     KnownPlayer k = known(*p);
-    k.intercept_cycles = wm.playerIntercept(*p).cycles;
+    if (intercepts_read) k.intercept_cycles = wm.playerIntercept(*p).cycles;
     s.teammates.push_back(k);
   }
   for (const Player* p : wm.opponents())
