@@ -46,7 +46,3 @@ if(PASSGRAD_AGENT_COMPLETE)
 else()
   message(STATUS "agent: worldmodel/skills/learning not all built yet; build/bin/player is skipped")
 endif()
-
-# Boost.Asio and Boost.Program_options templates trip GCC's -Wnull-dereference when instantiated
-# in our files (false positives inside the library code); silence only that warning, only here.
-set_source_files_properties(server_connection.cpp player_agent.cpp player_options.cpp main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
