@@ -98,13 +98,32 @@ TEST(PortAllocator, HandsOutDistinctFreeTriples) {
   EXPECT_TRUE(udpPortFree(a.coachPort()));
 }
 
+// Live (not zombie) processes of process group `group`, from /proc. A killed orphan stays a zombie until
+// whoever adopted it reaps it, which some sandboxes do late; a zombie holds no port and no file.
+int liveProcessesInGroup(pid_t group) {
+  int live = 0;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator("/proc", error)) {
+    std::ifstream stat(entry.path() / "stat");
+    std::string text;
+    if (!std::getline(stat, text)) continue;
+    // pid (comm) state ppid pgrp ...; comm may hold spaces, so read after the last ')'.
+    std::istringstream rest(text.substr(text.rfind(')') + 1));
+    char state = 0;
+    long ppid = 0, pgrp = 0;
+    if (rest >> state >> ppid >> pgrp && pgrp == group && state != 'Z') ++live;
+  }
+  return live;
+}
+
 TEST(ChildProcess, StopsTheWholeGroupAndReportsMissingPrograms) {
   const TempDir dir;
   ChildProcess sleeper(LaunchSpec{"/bin/sh", {"-c", "sleep 30 & sleep 30"}, dir.path() / "out.log", {}, {}});
   EXPECT_TRUE(sleeper.running());
+  EXPECT_GE(liveProcessesInGroup(sleeper.pid()), 1);
   sleeper.stop(std::chrono::milliseconds(200));
   EXPECT_FALSE(sleeper.running());
-  EXPECT_EQ(::kill(-sleeper.pid(), 0), -1);  // no process of the group is left
+  EXPECT_EQ(liveProcessesInGroup(sleeper.pid()), 0);  // no process of the group is left running
   EXPECT_THROW(ChildProcess(LaunchSpec{dir.path() / "missing", {}, dir.path() / "out.log", {}, {}}),
                std::runtime_error);
 }
