@@ -252,6 +252,35 @@ TEST(Protocol, TrainerNeedsCoachModeAndThenGetsParameters) {
   EXPECT_NE(t.lastSourcePort(), server.trainerPort());
 }
 
+TEST(Protocol, SynchAutoModeHoldsTheGameUntilBothTeamsAreIn) {
+  // Nothing is simulated or sensed before the teams are complete, so every player meets the same
+  // pre-game cycles and a seeded game repeats whatever the connection timing. connect_wait still
+  // ends the wait: then the game goes on with who is there.
+  TestServer server({"server::synch_mode=true", "server::auto_mode=true", "server::connect_wait=20"});
+  UdpClient lone;
+  lone.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(lone, "(ok synch_see)");
+  const auto phases = [&](int n) {
+    std::vector<std::string> all;
+    for (int k = 0; k < n; ++k) {
+      const auto got = receiveUntil(lone, "(think)");
+      all.insert(all.end(), got.begin(), got.end());
+      lone.send("(done)");
+    }
+    return all;
+  };
+  const auto starts = [](const std::vector<std::string>& v, const std::string& head) {
+    return std::count_if(v.begin(), v.end(), [&](const std::string& m) { return m.rfind(head, 0) == 0; });
+  };
+  const auto held = phases(15);
+  EXPECT_EQ(starts(held, "(sense_body"), 0);
+  EXPECT_EQ(starts(held, "(see"), 0);
+  EXPECT_EQ(starts(held, "(think)"), 15);
+  const auto after = phases(15);
+  EXPECT_GT(starts(after, "(sense_body"), 5);
+  EXPECT_EQ(starts(after, "(hear 0 referee kick_off_l)"), 1);
+}
+
 TEST(Protocol, SayIsHeardNextCycleWithinRangeAndRefereeAtOnce) {
   TestServer server({"server::synch_mode=true", "server::auto_mode=true", "server::connect_wait=12"});
   UdpClient a1, a2, b1;
@@ -281,6 +310,9 @@ TEST(Protocol, SayIsHeardNextCycleWithinRangeAndRefereeAtOnce) {
     return all;
   };
   const auto before = cycles(2, "", "(move -50 30)");  // Beta 1 to global (50, -30): > 50 m from Alpha's bench
+  // Synch auto mode holds the game while players are missing, until connect_wait runs out; then it
+  // kicks off with who is there, and every player hears the referee at once.
+  const auto later = cycles(14, "", "");
   const auto heard = cycles(3, "(say \"hello\")", "");
   const auto has = [](const std::vector<std::string>& v, const std::string& part) {
     return std::any_of(v.begin(), v.end(),
@@ -289,11 +321,10 @@ TEST(Protocol, SayIsHeardNextCycleWithinRangeAndRefereeAtOnce) {
   EXPECT_TRUE(has(heard[0], " self \"hello\")"));
   EXPECT_TRUE(has(heard[1], " our 1 \"hello\")"));
   EXPECT_FALSE(has(heard[2], "hello"));
-  // auto mode kicks off after connect_wait steps: every player hears the referee at once.
-  const auto later = cycles(14, "", "");
-  for (std::size_t i = 0; i < 3; ++i)
-    EXPECT_TRUE(has(before[i], " referee kick_off_l)") || has(heard[i], " referee kick_off_l)") ||
-                has(later[i], " referee kick_off_l)"));
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_FALSE(has(before[i], " referee kick_off_l)"));
+    EXPECT_TRUE(has(later[i], " referee kick_off_l)"));
+  }
 }
 
 TEST(Protocol, ReconnectTakesOverTheSlotAndByeEndsTheSensors) {

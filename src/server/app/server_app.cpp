@@ -174,6 +174,13 @@ void ServerApp::missedCycle() {
   }
 }
 
+bool ServerApp::holdingForTeams() const {
+  const ServerParam& sp = sim_.serverParam();
+  const GameState& g = sim_.state().game;
+  return sp.synch_mode && sp.auto_mode && g.time <= 0 && g.play_mode == PlayMode::BeforeKickOff &&
+         !sim_.allPlayersConnected();
+}
+
 Clock::duration ServerApp::minimumThinkTime() const {
   const GameState& g = sim_.state().game;
   if (g.time <= 0 && g.play_mode == PlayMode::BeforeKickOff && !sim_.allPlayersConnected())
@@ -194,6 +201,15 @@ void ServerApp::step() {
     executePending();
   }
   profile_.execute_s += secondsSince(t0);
+  if (holdingForTeams()) {
+    // Nothing is simulated or sensed until both teams are in: every player then meets the same
+    // pre-game cycles, so a seeded game repeats whatever the connection timing (without this, the
+    // early players' noisy turns drew from the noise generator a timing-dependent number of times).
+    if (auto_mode_.afterStep(sim_.state().game.play_mode, sim_.state().game.time, false) == AutoMode::Action::KickOff)
+      sim_.startKickOff();  // connect_wait ran out with players missing: play with who is there
+    flushEvents();
+    return;
+  }
   t0 = Clock::now();
   sim_.step();
   if (rcg_) rcg_->recordStep(sim_.state());

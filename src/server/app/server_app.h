@@ -67,6 +67,8 @@ class ServerApp final : public CycleLoop {
   bool allDone() const override;
   void missedCycle() override;
   Clock::duration minimumThinkTime() const override;
+  // Synch auto mode before the first kick-off with players still missing: the game waits for them.
+  bool holdingForTeams() const;
 
  private:
   struct Client {
