@@ -1,6 +1,7 @@
 // One short game against the project's own server: build/bin/soccer_server in synch + auto mode on
 // free ports, 2 x 11 build/bin/player. Checks that the game is played to the end and that the
-// server prints its result line, and that every player leaves cleanly.
+// server prints its result line, that every player leaves cleanly, and that the same seeds give the
+// same game however the connections are timed.
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -9,7 +10,9 @@
 #include <netinet/in.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -71,13 +74,17 @@ std::string readFile(const fs::path& p) {
   return s.str();
 }
 
-TEST(GameIntegration, TwoTeamsPlayAShortSynchGameToTheEnd) {
+struct ShortGame {
+  std::optional<int> server_status;
+  int clean_exits = 0;
+  std::string server_out;
+  std::string shows;  // the (show ...) records of the game log
+};
+
+// A 200-cycle synch game of two teams of `player`s, the players started `gap` apart.
+ShortGame playShortGame(const fs::path& dir, std::chrono::milliseconds gap) {
   const fs::path bin = PASSGRAD_BIN_DIR;
   const fs::path root = PASSGRAD_SOURCE_DIR;
-  if (!fs::exists(bin / "soccer_server") || !fs::exists(bin / "player"))
-    GTEST_SKIP() << "needs build/bin/soccer_server and build/bin/player";
-
-  const fs::path dir = fs::temp_directory_path() / ("pg_game_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const int port = freeUdpPort(), coach = freeUdpPort(), olcoach = freeUdpPort();
   const auto p = [](const char* name, const std::string& v) { return std::string("server::") + name + "=" + v; };
@@ -85,10 +92,11 @@ TEST(GameIntegration, TwoTeamsPlayAShortSynchGameToTheEnd) {
                               p("coach_port", std::to_string(coach)), p("olcoach_port", std::to_string(olcoach)),
                               p("synch_mode", "true"), p("auto_mode", "true"), p("half_time", "10"),
                               p("nr_extra_halfs", "0"), p("penalty_shoot_outs", "0"), p("kick_off_wait", "10"),
-                              p("game_over_wait", "10"), p("game_logging", "false"), p("text_logging", "false"),
-                              "--seed", "3"},
+                              p("game_over_wait", "10"), p("game_logging", "true"),
+                              p("game_log_dir", dir.string()), p("text_logging", "false"), "--seed", "3"},
                              dir / "server.out");
-  ASSERT_GT(server, 0);
+  ShortGame game;
+  if (server <= 0) return game;
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
 
   std::vector<pid_t> players;
@@ -103,29 +111,64 @@ TEST(GameIntegration, TwoTeamsPlayAShortSynchGameToTheEnd) {
                                     "--server-timeout", "5"};
       if (unum == 1) args.push_back("--goalie");
       players.push_back(spawn(args, dir / (team + "-" + std::to_string(unum) + ".out")));
-      ASSERT_GT(players.back(), 0);
-      std::this_thread::sleep_for(std::chrono::milliseconds(60));
+      std::this_thread::sleep_for(gap);
     }
   }
 
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  const auto server_status = waitUntil(server, deadline);
-  if (!server_status) ::kill(server, SIGKILL), ::waitpid(server, nullptr, 0);
-  int clean_exits = 0;
+  game.server_status = waitUntil(server, deadline);
+  if (!game.server_status) ::kill(server, SIGKILL), ::waitpid(server, nullptr, 0);
   for (pid_t pid : players) {
+    if (pid <= 0) continue;
     const auto status = waitUntil(pid, std::chrono::steady_clock::now() + std::chrono::seconds(10));
     if (!status) ::kill(pid, SIGKILL), ::waitpid(pid, nullptr, 0);
-    clean_exits += status && *status == 0 ? 1 : 0;
+    game.clean_exits += status && *status == 0 ? 1 : 0;
   }
-  const std::string out = readFile(dir / "server.out");
-  ASSERT_TRUE(server_status.has_value()) << "server did not finish in time:\n" << out;
-  EXPECT_EQ(*server_status, 0) << out;
+  game.server_out = readFile(dir / "server.out");
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".rcg") continue;
+    std::istringstream log(readFile(entry.path()));
+    for (std::string line; std::getline(log, line);)
+      if (line.rfind("(show ", 0) == 0) game.shows += line + "\n";
+  }
+  return game;
+}
+
+bool programsBuilt() {
+  const fs::path bin = PASSGRAD_BIN_DIR;
+  return fs::exists(bin / "soccer_server") && fs::exists(bin / "player");
+}
+
+fs::path testDir(const std::string& name) {
+  return fs::temp_directory_path() / ("pg_game_test_" + name + "_" + std::to_string(::getpid()));
+}
+
+TEST(GameIntegration, TwoTeamsPlayAShortSynchGameToTheEnd) {
+  if (!programsBuilt()) GTEST_SKIP() << "needs build/bin/soccer_server and build/bin/player";
+  const fs::path dir = testDir("end");
+  const ShortGame game = playShortGame(dir, std::chrono::milliseconds(60));
+  ASSERT_TRUE(game.server_status.has_value()) << "server did not finish in time:\n" << game.server_out;
+  EXPECT_EQ(*game.server_status, 0) << game.server_out;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(RESULT (\S+) (\d+) (\d+) (\S+))"))) << out;
+  ASSERT_TRUE(std::regex_search(game.server_out, m, std::regex(R"(RESULT (\S+) (\d+) (\d+) (\S+))")))
+      << game.server_out;
   EXPECT_EQ(m[1].str(), "Alpha");
   EXPECT_EQ(m[4].str(), "Beta");
-  EXPECT_EQ(clean_exits, 22) << "player output in " << dir;
+  EXPECT_EQ(game.clean_exits, 22) << "player output in " << dir;
   if (!HasFailure()) fs::remove_all(dir);
+}
+
+// The same seeds give the same game, however the players' connections are spread in time.
+TEST(GameIntegration, TheSameSeedsGiveTheSameGameWhateverTheConnectionTiming) {
+  if (!programsBuilt()) GTEST_SKIP() << "needs build/bin/soccer_server and build/bin/player";
+  const fs::path first_dir = testDir("same_a"), second_dir = testDir("same_b");
+  const ShortGame first = playShortGame(first_dir, std::chrono::milliseconds(60));
+  const ShortGame second = playShortGame(second_dir, std::chrono::milliseconds(15));
+  ASSERT_EQ(first.clean_exits, 22);
+  ASSERT_EQ(second.clean_exits, 22);
+  ASSERT_GT(std::count(first.shows.begin(), first.shows.end(), '\n'), 190) << "game logs in " << first_dir;
+  EXPECT_TRUE(first.shows == second.shows) << "the games differ; logs in " << first_dir << " and " << second_dir;
+  if (!HasFailure()) fs::remove_all(first_dir), fs::remove_all(second_dir);
 }
 
 }  // namespace
