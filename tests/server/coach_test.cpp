@@ -106,6 +106,62 @@ TEST(Trainer, IsAnsweredOnArrivalDuringASynchThinkPhase) {
   EXPECT_TRUE(anyStartsWith(next, "(sense_body 0 "));
 }
 
+// Seen against rcssserver 19 (scripts/server_probe.py): a change_mode is announced while the command
+// runs, so the trainer's (hear referee ...) comes before its (ok change_mode).
+TEST(Trainer, HearsTheModeChangeBeforeTheAnswer) {
+  TestServer server({"server::synch_mode=true", "server::coach_w_referee=true"});
+  UdpClient player, trainer;
+  player.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(player, "(ok synch_see)");
+  trainer.sendTo("(init (version 19))", server.trainerPort());
+  receiveAll(trainer);
+  trainer.send("(ear on)");
+  EXPECT_EQ(trainer.receive(1000ms).value_or("<nothing>"), "(ok ear on)");
+  playerCycle(player);
+  receiveUntil(player, "(think)");
+  trainer.send("(change_mode play_on)");
+  const auto first = trainer.receive(1000ms);
+  const auto second = trainer.receive(1000ms);
+  ASSERT_TRUE(first && second);
+  EXPECT_TRUE(first->rfind("(hear referee ", 0) == 0 && first->ends_with(" play_on)")) << *first;
+  EXPECT_EQ(*second, "(ok change_mode)");
+  player.send("(done)");
+}
+
+// rcssserver sends every player's say at once to the trainer (ear on) and to the online coaches,
+// whatever the distance: (hear TIME (p "TEAM" UNUM[ goalie]) "MSG") with the time it was said.
+// (Quoted says: an unquoted say runs to the last parenthesis of its datagram, as rcssserver lexes it.)
+TEST(Trainer, AndTheOnlineCoachesHearThePlayersSay) {
+  TestServer server({"server::synch_mode=true", "server::coach_w_referee=true"});
+  UdpClient keeper, player, trainer, coach;
+  keeper.sendTo("(init Alpha (version 19) (goalie))", server.port());
+  receiveUntil(keeper, "(ok synch_see)");
+  player.sendTo("(init Alpha (version 19))", server.port());
+  receiveUntil(player, "(ok synch_see)");
+  trainer.sendTo("(init (version 19))", server.trainerPort());
+  receiveAll(trainer);
+  coach.sendTo("(init Alpha (version 19))", server.onlineCoachPort());
+  receiveAll(coach);
+  const auto cycle = [&](const std::string& keeper_cmd, const std::string& player_cmd) {
+    receiveUntil(keeper, "(think)");
+    keeper.send(keeper_cmd + "(done)");
+    return playerCycle(player, player_cmd);
+  };
+  cycle("", "(say \"hello\")");
+  cycle("", "");
+  EXPECT_FALSE(anyStartsWith(receiveAll(trainer), "(hear ")) << "the trainer's ear is off";
+  const auto to_coach = receiveAll(coach);
+  EXPECT_TRUE(contains(to_coach, "(hear 0 (p \"Alpha\" 2) \"hello\")")) << "online coaches always hear";
+
+  trainer.send("(ear on)");
+  receiveAll(trainer);
+  cycle("(say \"keep\")", "(say \"go\")");
+  cycle("", "");
+  const auto heard = receiveAll(trainer);
+  EXPECT_TRUE(contains(heard, "(hear 0 (p \"Alpha\" 1 goalie) \"keep\")"));
+  EXPECT_TRUE(contains(heard, "(hear 0 (p \"Alpha\" 2) \"go\")"));
+}
+
 // rcssserver's Stadium::parseOnlineCoachInit / initOnlineCoach replies.
 TEST(OnlineCoach, InitRepliesAsTheRealServer) {
   TestServer server({"server::synch_mode=true"});

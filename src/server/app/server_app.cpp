@@ -310,7 +310,27 @@ void ServerApp::flushEvents() {
     }
     if (rcl_) rcl_->typeChange(g, change.player, change.type);
   }
-  if (!ev.says.empty()) aural_.queue(ev.says);
+  if (!ev.says.empty()) {
+    aural_.queue(ev.says);
+    sendSaysToCoaches(ev.says);
+  }
+}
+
+// rcssserver lets the trainer (with its ear on) and every online coach hear each player's say at
+// once, whatever the distance, as (hear TIME (p "TEAM" UNUM[ goalie]) "MSG").
+void ServerApp::sendSaysToCoaches(const std::vector<SayMessage>& says) {
+  const bool trainer_hears = trainer_ && trainer_->ear;
+  if (!trainer_hears && olcoaches_.empty()) return;
+  for (const SayMessage& say : says) {
+    const PlayerState& speaker = sim_.state().player(say.speaker);
+    buffer_.clear();
+    buffer_.put("(hear ").putInt(say.time).put(" (p \"");
+    buffer_.put(sim_.state().game.team_names[static_cast<std::size_t>(sideIndex(say.speaker.side))]);
+    buffer_.put("\" ").putInt(say.speaker.unum).put(speaker.goalie ? " goalie" : "").put(") \"");
+    buffer_.put(say.text).put("\")");
+    if (trainer_hears) trainer_->socket->queue(buffer_.view(), trainer_->peer);
+    sendToOnlineCoaches(buffer_.view());
+  }
 }
 
 void ServerApp::sendToPlayer(int index, std::string_view text) {

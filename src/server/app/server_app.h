@@ -104,6 +104,7 @@ class ServerApp final : public CycleLoop {
   void onlineCoachSay(OnlineCoach& coach, std::string_view text);
   void sendOnlineCoachVisuals();
   void sendToOnlineCoaches(std::string_view text);
+  void sendSaysToCoaches(const std::vector<SayMessage>& says);
 
   void executePlayer(int index, std::string_view text);
   void executeTrainer(std::string_view text);

@@ -213,11 +213,13 @@ void ServerApp::executeTrainer(std::string_view bytes) {
   if (text.empty() || !trainer_) return;
   if (rcl_) rcl_->received(sim_.state().game, "Coach", text);
   const TrainerResult r = sim_.executeTrainerCommand(text);
-  for (const std::string& reply : r.replies) trainer_->socket->queue(reply, trainer_->peer);
   if (r.done) trainer_->done = true;
   if (r.eye) trainer_->eye = *r.eye;
   if (r.ear) trainer_->ear = *r.ear;
+  // What the command caused (a change_mode's referee message) goes out before its (ok ...), as
+  // rcssserver announces the mode change while executing the command and answers afterwards.
   flushEvents();
+  for (const std::string& reply : r.replies) trainer_->socket->queue(reply, trainer_->peer);
 }
 
 }  // namespace pg::server

@@ -1,0 +1,249 @@
+#!/usr/bin/env python3
+"""Drives one scripted player and a trainer through a fixed sequence of commands on a server in synch
+mode and records every message they receive, so that two servers (ours and a real rcssserver 19) can
+be compared message by message.
+
+  server_probe.py record --out FILE [--host H] [--port 6000] [--coach-port 6001]
+  server_probe.py compare A B
+
+Start the server with noise off and the trainer allowed, e.g.
+
+  SERVER server::synch_mode=true server::coach_w_referee=true server::player_rand=0 \\
+         server::ball_rand=0 server::kick_rand=0 server::wind_rand=0 server::game_logging=false \\
+         server::text_logging=false
+
+The script (STEPS below) places the player and the ball with the trainer, then sends a dash, a side
+dash, a back dash, turns, a turn_neck, kicks, a view change and a say, one think phase each. The record
+is one line per message: think phase, receiver (player or trainer), text. `compare` prints, phase by
+phase, which message kinds differ in order and, for messages present in both, the differing fields.
+"""
+import argparse
+import re
+import socket
+import sys
+
+TEAM = "probe"
+
+# One entry per think phase after the handshake: (trainer commands, player commands).
+# The trainer's commands are sent first and their replies awaited, so both servers apply them before
+# the player's commands of the same phase.
+STEPS = [
+    (["(ear on)"], ["(synch_see)"]),
+    (["(move (player probe 1) -10 0 0 0 0)", "(move (ball) -5 0 0 0 0)", "(change_mode play_on)"], []),
+    ([], ["(dash 100)"]),
+    ([], ["(dash 100)"]),
+    ([], ["(dash 60 90)"]),
+    ([], ["(dash -50)"]),
+    ([], ["(turn 60)"]),
+    ([], ["(dash 80)"]),
+    ([], ["(turn -120)"]),
+    ([], ["(turn_neck 40)"]),
+    ([], ["(change_view narrow)"]),
+    ([], []),
+    ([], ["(change_view wide)"]),
+    ([], []),
+    ([], []),
+    (["(move (player probe 1) 0 0 0 0 0)", "(move (ball) 0.6 0 0 0 0)"], ["(kick 100 0)"]),
+    ([], []),
+    ([], []),
+    (["(move (player probe 1) 20 10 90 0 0)", "(move (ball) 20.3 10.5 0 0 0)"], ["(kick 60 -45)"]),
+    ([], ["(say hello)"]),
+    ([], ["(turn_neck -90)"]),
+    ([], ["(change_view normal)"]),
+    ([], ["(dash 100 -90)"]),
+    ([], []),
+    ([], []),
+]
+
+
+class Peer:
+    """One UDP client; the server answers from a per-client port, which becomes the peer after init."""
+
+    def __init__(self, host, port, name):
+        self.name = name
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.settimeout(3.0)
+        self.addr = (host, port)
+
+    def send(self, text):
+        self.sock.sendto(text.encode() + b"\0", self.addr)
+
+    def receive(self):
+        data, addr = self.sock.recvfrom(65536)
+        self.addr = addr
+        return data.rstrip(b"\0").decode(errors="replace")
+
+    def pending(self):
+        """Messages already waiting, without blocking."""
+        self.sock.setblocking(False)
+        out = []
+        try:
+            while True:
+                out.append(self.receive())
+        except BlockingIOError:
+            pass
+        finally:
+            self.sock.settimeout(3.0)
+        return out
+
+    def reply(self):
+        """Messages up to and including the answer to a command ((ok ...) or (error ...))."""
+        out = []
+        while not out or not re.match(r"\((ok|error|warning)", out[-1]):
+            out.append(self.receive())
+        return out
+
+
+def record(args):
+    lines = []
+    player = Peer(args.host, args.port, "player")
+    trainer = Peer(args.host, args.coach_port, "trainer")
+    trainer.send("(init (version 19))")
+    lines.append((0, "trainer", trainer.receive()))
+    player.send(f"(init {TEAM} (version 19))")
+    phase = 0
+    step = -1
+    while step < len(STEPS):
+        try:
+            msg = player.receive()
+        except socket.timeout:
+            sys.exit(f"server_probe: no message from the server for 3 s in phase {phase}")
+        lines.append((phase, "player", msg))
+        if msg != "(think)":
+            continue
+        phase += 1
+        step += 1
+        if step >= len(STEPS):
+            break
+        trainer_cmds, player_cmds = STEPS[step]
+        lines += [(phase, "trainer", m) for m in trainer.pending()]
+        for cmd in trainer_cmds:
+            trainer.send(cmd)
+            lines += [(phase, "trainer", m) for m in trainer.reply()]
+        for cmd in player_cmds:
+            player.send(cmd)
+        player.send("(done)")
+    player.send("(bye)")
+    with open(args.out, "w") as out:
+        for phase, who, msg in lines:
+            out.write(f"{phase}\t{who}\t{msg}\n")
+    print(f"server_probe: {len(lines)} messages in {phase} think phases written to {args.out}")
+
+
+def kind(msg):
+    """The message kind: its head, and for see/sense_body/hear also the time is dropped."""
+    m = re.match(r"\((\w+)", msg)
+    head = m.group(1) if m else msg[:20]
+    if head == "hear":
+        parts = msg.split()
+        return "hear " + (parts[2] if len(parts) > 2 else "")
+    return head
+
+
+def load(path):
+    phases = {}
+    with open(path) as f:
+        for line in f:
+            phase, who, msg = line.rstrip("\n").split("\t", 2)
+            phases.setdefault(int(phase), []).append((who, msg))
+    return phases
+
+
+def tokens(msg):
+    return re.findall(r"[()]|[^\s()]+", msg)
+
+
+def field_diff(a, b, limit=6):
+    ta, tb = tokens(a), tokens(b)
+    if len(ta) != len(tb):
+        return f"different structure ({len(ta)} vs {len(tb)} tokens)"
+    diffs = [(i, x, y) for i, (x, y) in enumerate(zip(ta, tb)) if x != y]
+    shown = []
+    for i, x, y in diffs[:limit]:
+        context = " ".join(ta[max(0, i - 4):i])
+        shown.append(f"...{context} [{x} | {y}]")
+    more = f" (+{len(diffs) - limit} more)" if len(diffs) > limit else ""
+    return "; ".join(shown) + more
+
+
+def see_objects(msg):
+    """{object name: [numbers...]} of a see message."""
+    return {m.group(1): m.group(2).split() for m in re.finditer(r"\(\(([^)]*)\)\s*([^()]*)\)", msg)}
+
+
+def see_diff(a, b):
+    """Differences between two see messages, object by object. A flag or ball with its change fields
+    (distance and direction change) on one side only is a random draw of both servers (the fade
+    probability between *_chg_far_length and *_chg_too_far_length), counted but not a difference."""
+    oa, ob = see_objects(a), see_objects(b)
+    out, draws = [], 0
+    for name in sorted(set(oa) | set(ob)):
+        va, vb = oa.get(name), ob.get(name)
+        if va == vb:
+            continue
+        if va is None or vb is None:
+            out.append(f"({name}) only in {'B' if va is None else 'A'}")
+        elif va[:2] != vb[:2]:
+            out.append(f"({name}) {' '.join(va)} | {' '.join(vb)}")
+        elif len(va) != len(vb) and name.startswith(("f ", "g ", "b")) and min(len(va), len(vb)) == 2:
+            draws += 1
+        else:
+            out.append(f"({name}) {' '.join(va)} | {' '.join(vb)}")
+    return out, draws
+
+
+def compare(args):
+    a, b = load(args.a), load(args.b)
+    same = different = draws = 0
+    for phase in sorted(set(a) | set(b)):
+        ma, mb = a.get(phase, []), b.get(phase, [])
+        ka = [f"{who}:{kind(msg)}" for who, msg in ma]
+        kb = [f"{who}:{kind(msg)}" for who, msg in mb]
+        if ka != kb:
+            print(f"phase {phase}: message kinds differ\n  A: {' '.join(ka)}\n  B: {' '.join(kb)}")
+        used = set()
+        for who, msg in ma:
+            match = next((j for j, (w2, m2) in enumerate(mb)
+                          if j not in used and w2 == who and kind(m2) == kind(msg)), None)
+            if match is None:
+                continue
+            used.add(match)
+            other = mb[match][1]
+            if other == msg:
+                same += 1
+                continue
+            if kind(msg) == "see":
+                diffs, n = see_diff(msg, other)
+                draws += n
+                if not diffs:
+                    same += 1
+                    continue
+                different += 1
+                print(f"phase {phase} {who} see: " + "; ".join(diffs))
+                continue
+            different += 1
+            if kind(msg) in args.ignore:
+                continue
+            print(f"phase {phase} {who} {kind(msg)}: {field_diff(msg, other)}")
+    print(f"server_probe: {same} messages equal, {different} differ"
+          f" ({draws} change fields present on one side only: random draws)")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+    rec = sub.add_parser("record")
+    rec.add_argument("--out", required=True)
+    rec.add_argument("--host", default="127.0.0.1")
+    rec.add_argument("--port", type=int, default=6000)
+    rec.add_argument("--coach-port", type=int, default=6001)
+    cmp_ = sub.add_parser("compare")
+    cmp_.add_argument("a")
+    cmp_.add_argument("b")
+    cmp_.add_argument("--ignore", nargs="*", default=[], help="message kinds whose field differences are not printed")
+    args = parser.parse_args()
+    record(args) if args.command == "record" else compare(args)
+
+
+if __name__ == "__main__":
+    main()
