@@ -3,7 +3,7 @@
 mode and records every message they receive, so that two servers (ours and a real rcssserver 19) can
 be compared message by message.
 
-  server_probe.py record --out FILE [--host H] [--port 6000] [--coach-port 6001]
+  server_probe.py record --out FILE [--host H] [--port 6000] [--coach-port 6001] [--version 19]
   server_probe.py compare A B
 
 Start the server with noise off and the trainer allowed, e.g.
@@ -98,9 +98,9 @@ def record(args):
     lines = []
     player = Peer(args.host, args.port, "player")
     trainer = Peer(args.host, args.coach_port, "trainer")
-    trainer.send("(init (version 19))")
+    trainer.send(f"(init (version {args.version}))")
     lines.append((0, "trainer", trainer.receive()))
-    player.send(f"(init {TEAM} (version 19))")
+    player.send(f"(init {TEAM} (version {args.version}))")
     phase = 0
     step = -1
     while step < len(STEPS):
@@ -237,6 +237,7 @@ def main():
     rec.add_argument("--host", default="127.0.0.1")
     rec.add_argument("--port", type=int, default=6000)
     rec.add_argument("--coach-port", type=int, default=6001)
+    rec.add_argument("--version", default="19", help="protocol version of both clients (18 or 19)")
     cmp_ = sub.add_parser("compare")
     cmp_.add_argument("a")
     cmp_.add_argument("b")
