@@ -32,6 +32,23 @@ std::size_t scanDouble(std::string_view s, double& out) {
   return static_cast<std::size_t>(end - copy.c_str());
 }
 
+// Parses an integer the way sscanf("%d") does at the start of `s` (optional sign, then digits; stops at
+// the first other character); returns chars consumed (0 = none). Values beyond +-1e6 come back as 0:
+// no uniform number, and no overflow.
+std::size_t scanInt(std::string_view s, int& out) {
+  std::size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+  const std::size_t first_digit = i;
+  long value = 0;
+  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
+    if (value < 1000000) value = value * 10 + (s[i] - '0');
+    ++i;
+  }
+  if (i == first_digit) return 0;
+  if (value >= 1000000) value = 0;
+  out = static_cast<int>(s[0] == '-' ? -value : value);
+  return i;
+}
+
 }  // namespace
 
 ConnectResult Simulation::connect(std::string_view team, bool goalie, double version) {
@@ -187,12 +204,12 @@ ConnectResult Simulation::handleInitDatagram(std::string_view datagram) {
     const std::string team(rest.substr(0, n));
     rest.remove_prefix(n);
     while (!rest.empty() && isSpace(rest.front())) rest.remove_prefix(1);
-    double unum = 0;
-    if (scanDouble(rest, unum) == 0) {
+    int unum = 0;
+    if (scanInt(rest, unum) == 0) {  // rcssserver reads it with %d
       fail.error = "(error illegal_command_form)";
       return fail;
     }
-    return reconnect(team, static_cast<int>(unum));
+    return reconnect(team, unum);
   }
   fail.error = "(error unknown_command)";
   return fail;

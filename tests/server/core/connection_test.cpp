@@ -48,6 +48,13 @@ TEST(Connection, ErrorRepliesOfTheRealServer) {
   EXPECT_EQ(sim.handleInitDatagram("(hello)").error, "(error unknown_command)");
   EXPECT_EQ(sim.handleInitDatagram("(reconnect Alpha 12)").error, "(error no_such_team_or_player)");
   EXPECT_EQ(sim.handleInitDatagram("(reconnect Zeta 1)").error, "(error no_such_team_or_player)");
+  // The number is read as sscanf's %d reads it. Found by server_command_fuzz (UBSan: a huge number
+  // was read as a double and cast to int): huge numbers are nobody, a non-number is a form error.
+  EXPECT_EQ(sim.handleInitDatagram("(reconnect Alpha 4444444444444444444444444444444444444444)").error,
+            "(error no_such_team_or_player)");
+  EXPECT_EQ(sim.handleInitDatagram("(reconnect Alpha -1e300)").error, "(error no_such_team_or_player)");
+  EXPECT_EQ(sim.handleInitDatagram("(reconnect Alpha inf)").error, "(error illegal_command_form)");
+  EXPECT_EQ(sim.handleInitDatagram("(reconnect Alpha nan)").error, "(error illegal_command_form)");
   // A failed init still claims the team name, so a third name is refused.
   EXPECT_EQ(sim.handleInitDatagram("(init Beta (version 0))").error,
             "(error no_more_player_or_goalie_or_illegal_client_version)");
