@@ -131,7 +131,7 @@ def record(args):
 
 
 def kind(msg):
-    """The message kind: its head, and for see/sense_body/hear also the time is dropped."""
+    """The message kind: its head, and for a hear also its third word (a player hears (hear TIME SENDER ...))."""
     m = re.match(r"\((\w+)", msg)
     head = m.group(1) if m else msg[:20]
     if head == "hear":

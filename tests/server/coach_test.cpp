@@ -44,13 +44,18 @@ std::vector<std::string> playerCycle(UdpClient& player, const std::string& comma
   return got;
 }
 
-TEST(Trainer, HearsTheRefereeOnlyWithItsEarOn) {
-  TestServer server({"server::synch_mode=true", "server::coach_w_referee=true"});
-  UdpClient player, trainer;
+// A player of team Alpha, then a trainer; the trainer's welcome (init ok and parameters) is read.
+void connectPlayerAndTrainer(TestServer& server, UdpClient& player, UdpClient& trainer) {
   player.sendTo("(init Alpha (version 19))", server.port());
   receiveUntil(player, "(ok synch_see)");
   trainer.sendTo("(init (version 19))", server.trainerPort());
   receiveAll(trainer);
+}
+
+TEST(Trainer, HearsTheRefereeOnlyWithItsEarOn) {
+  TestServer server({"server::synch_mode=true", "server::coach_w_referee=true"});
+  UdpClient player, trainer;
+  connectPlayerAndTrainer(server, player, trainer);
   trainer.send("(start)");
   for (int k = 0; k < 3; ++k) playerCycle(player);
   const auto ear_off = receiveAll(trainer);
@@ -80,10 +85,7 @@ TEST(Trainer, HearsTheRefereeOnlyWithItsEarOn) {
 TEST(Trainer, IsAnsweredOnArrivalDuringASynchThinkPhase) {
   TestServer server({"server::synch_mode=true", "server::coach_w_referee=true"});
   UdpClient player, trainer;
-  player.sendTo("(init Alpha (version 19))", server.port());
-  receiveUntil(player, "(ok synch_see)");
-  trainer.sendTo("(init (version 19))", server.trainerPort());
-  receiveAll(trainer);
+  connectPlayerAndTrainer(server, player, trainer);
   for (int k = 0; k < 2; ++k) playerCycle(player);
   // The player now thinks (it has its (think) and has not sent (done)).
   receiveUntil(player, "(think)");
@@ -111,10 +113,7 @@ TEST(Trainer, IsAnsweredOnArrivalDuringASynchThinkPhase) {
 TEST(Trainer, HearsTheModeChangeBeforeTheAnswer) {
   TestServer server({"server::synch_mode=true", "server::coach_w_referee=true"});
   UdpClient player, trainer;
-  player.sendTo("(init Alpha (version 19))", server.port());
-  receiveUntil(player, "(ok synch_see)");
-  trainer.sendTo("(init (version 19))", server.trainerPort());
-  receiveAll(trainer);
+  connectPlayerAndTrainer(server, player, trainer);
   trainer.send("(ear on)");
   EXPECT_EQ(trainer.receive(1000ms).value_or("<nothing>"), "(ok ear on)");
   playerCycle(player);

@@ -1,5 +1,6 @@
 #include "server/app/server_app.h"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -320,14 +321,11 @@ void ServerApp::flushEvents() {
 // once, whatever the distance, as (hear TIME (p "TEAM" UNUM[ goalie]) "MSG").
 void ServerApp::sendSaysToCoaches(const std::vector<SayMessage>& says) {
   const bool trainer_hears = trainer_ && trainer_->ear;
-  if (!trainer_hears && olcoaches_.empty()) return;
+  const bool any_online_coach = std::any_of(olcoaches_.begin(), olcoaches_.end(), [](const auto& c) { return c != nullptr; });
+  if (!trainer_hears && !any_online_coach) return;
   for (const SayMessage& say : says) {
-    const PlayerState& speaker = sim_.state().player(say.speaker);
     buffer_.clear();
-    buffer_.put("(hear ").putInt(say.time).put(" (p \"");
-    buffer_.put(sim_.state().game.team_names[static_cast<std::size_t>(sideIndex(say.speaker.side))]);
-    buffer_.put("\" ").putInt(say.speaker.unum).put(speaker.goalie ? " goalie" : "").put(") \"");
-    buffer_.put(say.text).put("\")");
+    buildCoachHearOfSay(sim_.state(), say, buffer_);
     if (trainer_hears) trainer_->socket->queue(buffer_.view(), trainer_->peer);
     sendToOnlineCoaches(buffer_.view());
   }

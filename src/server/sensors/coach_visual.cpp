@@ -14,10 +14,8 @@ void buildSeeGlobal(const WorldState& world, const ServerParam& sp, MessageBuffe
   out.put(" ((b)").spaceNumber(b.pos.x()).spaceNumber(b.pos.y()).spaceNumber(b.vel.x()).spaceNumber(b.vel.y()).put(')');
   for (const PlayerState& p : world.players) {
     if (!p.enabled) continue;
-    out.put(" ((p \"").put(world.game.team_names[static_cast<std::size_t>(sideIndex(p.id.side))]).put("\" ");
-    out.putInt(p.id.unum);
-    if (p.goalie) out.put(" goalie");
-    out.put(')');  // the player's short name carries no type
+    out.put(" (");
+    putShortPlayerName(world, p, out);
     out.spaceNumber(p.pos.x()).spaceNumber(p.pos.y()).spaceNumber(p.vel.x()).spaceNumber(p.vel.y());
     out.spaceInt(truncatedWireDegrees(p.body_committed)).spaceInt(truncatedWireDegrees(p.neck_committed));
     if (p.arm.pointing(sp.point_to_duration)) {
@@ -29,6 +27,19 @@ void buildSeeGlobal(const WorldState& world, const ServerParam& sp, MessageBuffe
     out.put(')');
   }
   out.put(')');
+}
+
+void putShortPlayerName(const WorldState& world, const PlayerState& p, MessageBuffer& out) {
+  out.put("(p \"").put(world.game.team_names[static_cast<std::size_t>(sideIndex(p.id.side))]).put("\" ");
+  out.putInt(p.id.unum);
+  if (p.goalie) out.put(" goalie");
+  out.put(')');
+}
+
+void buildCoachHearOfSay(const WorldState& world, const SayMessage& say, MessageBuffer& out) {
+  out.put("(hear ").putInt(say.time).put(' ');
+  putShortPlayerName(world, world.player(say.speaker), out);
+  out.put(" \"").put(say.text).put("\")");
 }
 
 }  // namespace pg::server
