@@ -128,16 +128,44 @@ void WorldModel::updatePlayersFromSee(const VisualObservation& see) {
     if (!objectsMove()) p.vel = Vec2::Zero();
   }
 
-  // Tracks that should have been seen but were not are stale; anonymous ones lost long ago are dropped.
-  for (std::size_t i = 0; i < players_.size(); ++i) {
-    Player& p = players_[i];
+  // Tracks that should have been seen but were not; anonymous ones lost long ago are dropped.
+  if (ghost_removal_ == GhostRemoval::Fade)
+    fadeUnseenPlayers(now);
+  else
+    removeGhostOpponents(now);
+  std::erase_if(players_, [&](const Player& p) {
+    return p.confidence(now) <= 0.0 && (p.unum == 0 || p.team == TeamRelation::Unknown);
+  });
+}
+
+void WorldModel::fadeUnseenPlayers(int now) {
+  const AngleDeg head = self_.head();
+  for (Player& p : players_) {
     if (p.last_seen_step == step_) continue;
     if (p.last_seen_cycle < now && shouldBeSeen(self_.pos, head, self_.view_width, p.pos, 40.0))
       p.last_seen_cycle = std::min(p.last_seen_cycle, now - static_cast<int>(kConfidenceHorizon) / 2);
   }
-  std::erase_if(players_, [&](const Player& p) {
-    return p.confidence(now) <= 0.0 && (p.unum == 0 || p.team == TeamRelation::Unknown);
-  });
+}
+
+void WorldModel::removeGhostOpponents(int now) {
+  const AngleDeg head = self_.head();
+  const double half_view = viewAngleDeg(self_.view_width) * 0.5;
+  const double inner = 0.65 * half_view;  // UvA shrinks the cone by 35 % against angle noise
+  for (Player& p : players_) {
+    if (p.last_seen_step == step_ || p.team != TeamRelation::Theirs || p.goalie) continue;
+    if (p.confidence(now) <= 0.0) continue;
+    const Vec2 rel = p.pos - self_.pos;
+    const double off = (directionOf(rel) - head).degrees();
+    if (std::abs(off) >= inner) continue;
+    if (std::abs(off) + 20.0 > inner) {
+      // Near the edge: it has probably just stepped out of view on that side.
+      const Vec2 edge = self_.pos + polar(rel.norm(), head + AngleDeg(off > 0.0 ? half_view : -half_view));
+      const double since = static_cast<double>(std::max(step_ - p.last_seen_step, 1L));
+      if ((edge - p.pos).norm() < since * sp_.player_speed_max) p.pos = edge;
+    } else {
+      p.last_seen_cycle = now - static_cast<int>(kConfidenceHorizon);  // forgotten
+    }
+  }
 }
 
 }  // namespace pg

@@ -21,6 +21,7 @@
 #include "common/params/server_param.h"
 #include "common/protocol/play_mode.h"
 #include "worldmodel/command.h"
+#include "worldmodel/ghost_removal.h"
 #include "worldmodel/intercept.h"
 #include "worldmodel/objects.h"
 #include "worldmodel/sensor_messages.h"
@@ -65,6 +66,8 @@ struct BallTouch {
 class WorldModel {
  public:
   explicit WorldModel(std::string team_name);
+  void setGhostRemoval(GhostRemoval rule) { ghost_removal_ = rule; }
+  GhostRemoval ghostRemoval() const { return ghost_removal_; }
 
   // ---- feeding ----
   void apply(const SensorMessage& message);  // dispatches; replies and malformed messages are ignored
@@ -136,6 +139,8 @@ class WorldModel {
   // Returns whether the sighting disagreed with the prediction from a recent one (the ball was moved).
   bool updateBallFromSee(const SeenBall& seen, int time);
   void updatePlayersFromSee(const VisualObservation& see);
+  void fadeUnseenPlayers(int now);
+  void removeGhostOpponents(int now);
   void noteBallTouches(const VisualObservation& see, bool ball_motion_changed);
   void applyReferee(const RefereeEvent& event);
   void setPlayMode(PlayMode mode);
@@ -143,6 +148,7 @@ class WorldModel {
   InterceptInput interceptInputFor(const Player& p) const;
 
   std::string team_name_;
+  GhostRemoval ghost_removal_ = GhostRemoval::Fade;
   ServerParam sp_;
   PlayerParam pp_;
   std::vector<PlayerType> types_;

@@ -5,4 +5,5 @@ passgrad_add_test(worldmodel_tests
     prediction_test.cpp
     world_model_test.cpp
     command_test.cpp
+    ghost_removal_test.cpp
   LIBS worldmodel)
