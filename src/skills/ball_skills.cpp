@@ -73,13 +73,13 @@ Vec2 leadPassTarget(const WorldModel& wm, const Player& receiver) {
   return target;
 }
 
-BodyCommand passToPoint(const WorldModel& wm, const Vec2& point, int max_kicks) {
+BodyCommand passToPoint(const WorldModel& wm, const Vec2& point, int max_kicks, const PassKick& kick) {
   const double dist = (point - wm.ball().pos).norm();
-  return kickTo(wm, point, passSpeed(dist, wm.serverParam()), max_kicks);
+  return kickTo(wm, point, passSpeed(dist, wm.serverParam(), kick.end_speed), max_kicks);
 }
 
-BodyCommand passTo(const WorldModel& wm, const Player& receiver, int max_kicks) {
-  return passToPoint(wm, leadPassTarget(wm, receiver), max_kicks);
+BodyCommand passTo(const WorldModel& wm, const Player& receiver, int max_kicks, const PassKick& kick) {
+  return passToPoint(wm, kick.lead ? leadPassTarget(wm, receiver) : receiver.pos, max_kicks, kick);
 }
 
 BodyCommand dribble(const WorldModel& wm, const Vec2& toward, const StaminaBudget& budget) {

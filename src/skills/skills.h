@@ -44,9 +44,15 @@ double passSpeed(double distance, const ServerParam& sp, double arrival_speed = 
 // Where to play a pass to a (possibly moving) receiver: its position in the cycles the ball needs,
 // moved a little forward (towards +x) when no opponent is near that point.
 Vec2 leadPassTarget(const WorldModel& wm, const Player& receiver);
+// How a pass is kicked: the speed the ball should have when it reaches the receiver, and whether it is
+// played ahead of a moving receiver (our own pass) or to where the receiver is now (UvA's directPass).
+struct PassKick {
+  double end_speed = 1.0;
+  bool lead = true;
+};
 // max_kicks: the kicks the plan may take from now (a plan continued from the last cycle has fewer left).
-BodyCommand passTo(const WorldModel& wm, const Player& receiver, int max_kicks = 3);
-BodyCommand passToPoint(const WorldModel& wm, const Vec2& point, int max_kicks = 3);
+BodyCommand passTo(const WorldModel& wm, const Player& receiver, int max_kicks = 3, const PassKick& kick = {});
+BodyCommand passToPoint(const WorldModel& wm, const Vec2& point, int max_kicks = 3, const PassKick& kick = {});
 // Kick the ball a short way ahead towards `toward`, bent away from the nearest opponent; when the
 // ball is not kickable, go after it.
 BodyCommand dribble(const WorldModel& wm, const Vec2& toward, const StaminaBudget& budget = {});

@@ -2,4 +2,5 @@ passgrad_add_test(skills_tests
   SOURCES
     kick_planner_test.cpp
     skills_test.cpp
+    pass_kick_test.cpp
   LIBS skills)
