@@ -25,8 +25,9 @@ struct Executor {
   }
   BodyCommand operator()(const intent::Pass& p) const {
     if (p.receiver_unum > 0)
-      if (const Player* mate = wm.teammate(p.receiver_unum)) return skills::passTo(wm, *mate, settings.max_kicks);
-    return skills::passToPoint(wm, p.target, settings.max_kicks);
+      if (const Player* mate = wm.teammate(p.receiver_unum))
+        return skills::passTo(wm, *mate, settings.max_kicks, settings.pass);
+    return skills::passToPoint(wm, p.target, settings.max_kicks, settings.pass);
   }
   BodyCommand operator()(const intent::Dribble& d) const { return skills::dribble(wm, d.toward, positioning()); }
   BodyCommand operator()(const intent::Shoot& s) const { return skills::shoot(wm, s.target, settings.max_kicks); }

@@ -12,6 +12,7 @@ struct ExecutionSettings {
   double positioning_reserve = 2600.0;  // stamina kept when running to a position or dribbling
   double chase_reserve = 1500.0;        // stamina kept when going for the ball
   int max_kicks = 3;                    // kicks a pass, shot or clearance plan may still take (1..3)
+  skills::PassKick pass;                // end speed and lead of passes (base-team profile)
 };
 
 BodyCommand bodyCommandFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "agent/set_play.h"
 #include "formations/strategic_position.h"
@@ -38,7 +39,7 @@ Vec2 clearTarget(const Situation& s) {
 }
 
 Intent setPlayOrPositioning(const Situation& s, DecisionContext& c) {
-  Vec2 target = strategicPositionOf(s, c.formations);
+  Vec2 target = strategicPositionOf(s, c.formations, c.settings);
   const bool ours = s.ourSetPlay() || ballAwardedTo(s.mode, s.our_side);
   const bool theirs = !ours && (s.theirSetPlay() || ballAwardedTo(s.mode, opposite(s.our_side)));
   // Our kick-off is taken by the player placed nearest the centre spot by the kick-off formation: the
@@ -95,15 +96,44 @@ double offsideLineOf(const Situation& s) {
   return offsideLineX(second_last, s.ball_pos.x());
 }
 
-Vec2 strategicPositionOf(const Situation& s, const FormationSet& formations) {
+bool ballNearestToUs(const Situation& s) {
+  const double own = (s.self_pos - s.ball_pos).squaredNorm();
+  double mate = own, opponent = std::numeric_limits<double>::infinity();
+  for (const KnownPlayer& m : s.teammates) mate = std::min(mate, (m.pos - s.ball_pos).squaredNorm());
+  for (const KnownPlayer& o : s.opponents) opponent = std::min(opponent, (o.pos - s.ball_pos).squaredNorm());
+  return mate < opponent;
+}
+
+Vec2 strategicPositionOf(const Situation& s, const FormationSet& formations, const DecisionSettings& settings) {
   const Formation& f = s.moveAllowed() ? formations.kickOff() : formations.play();
-  return strategicPosition(f, formations, s.self_unum, s.ball_pos, offsideLineOf(s));
+  const bool possession_rules = settings.possession_shift != 0.0 || settings.max_x_to_ball_when_ours;
+  const bool ours = possession_rules && s.ball_known && ballNearestToUs(s);
+  Vec2 ball = s.ball_pos;
+  // UvA shifts the ball only in play, not at set plays (isDeadBallUs / isDeadBallThem).
+  const bool in_play = s.mode == PlayMode::PlayOn || s.mode == PlayMode::DropBall;
+  if (ours && in_play) ball.x() += settings.possession_shift;
+  double offside_line = offsideLineOf(s);
+  PositionLimits limits;
+  // UvA raises its dMaxX to the ball's x for a player behind the ball while we have it; here the
+  // offside line already counts the ball, so what goes is the onside margin in front of it.
+  if (ours && settings.max_x_to_ball_when_ours && s.self_pos.x() < s.ball_pos.x() &&
+      offside_line - limits.onside_margin < s.ball_pos.x())
+    offside_line = s.ball_pos.x() + limits.onside_margin;
+  return strategicPosition(f, formations, s.self_unum, ball, offside_line, limits);
+}
+
+Situation passOptionsOf(const Situation& s, const DecisionSettings& settings) {
+  if (settings.pass_to_goalie) return s;
+  Situation options = s;
+  // Our goalkeeper is number 1 (the formation file requires it); its number may be unseen, its flag too.
+  std::erase_if(options.teammates, [](const KnownPlayer& m) { return m.goalie || m.unum == 1; });
+  return options;
 }
 
 Intent kickableAction(const Situation& s, DecisionContext& c) {
   if (s.self_goalie) return intent::Clear{clearTarget(s)};
   if (c.formations.roleOf(s.self_unum).kind == RoleKind::Midfielder) {
-    const PassDecision d = c.passes.choose(s, c.rng);
+    const PassDecision d = c.passes.choose(passOptionsOf(s, c.settings), c.rng);
     if (d.dribble) return intent::Dribble{Vec2(52.5, 0.0)};
     return intent::Pass{d.receiver_unum, d.target};
   }
@@ -123,7 +153,9 @@ Intent decide(const Situation& s, DecisionContext& c) {
   if (s.self_goalie) {
     // A ball last touched by a teammate must not be caught (back pass: an indirect free kick for
     // them); it is played like any ball at the feet, kicked away below.
-    if (s.mode == PlayMode::PlayOn && s.ball_catchable && !s.ball_last_touched_by_us) return intent::Catch{};
+    if (s.mode == PlayMode::PlayOn && s.ball_catchable &&
+        (!s.ball_last_touched_by_us || c.settings.goalie_catches_teammates_ball))
+      return intent::Catch{};
     if (s.ourFreeKick() && s.ball_kickable && inOwnPenaltyArea(s.ball_pos)) {
       if (s.cycles_in_mode < c.settings.goalie_hold_cycles) return intent::FaceBall{};
       return intent::Clear{clearTarget(s)};
@@ -133,7 +165,7 @@ Intent decide(const Situation& s, DecisionContext& c) {
 
   if (s.ball_kickable) return kickableAction(s, c);
   if (selfInterceptsBall(s) && (!s.self_goalie || inOwnPenaltyArea(s.ball_pos))) return intent::InterceptBall{};
-  return goToPosition(s, strategicPositionOf(s, c.formations));
+  return goToPosition(s, strategicPositionOf(s, c.formations, c.settings));
 }
 
 }  // namespace pg

@@ -20,6 +20,20 @@ struct DecisionSettings {
   int goalie_hold_cycles = 5;        // the goalie waits this long with a caught ball, then clears
   double goal_corner_inset = 0.7;    // aim this far inside a goal post
   double teleport_tolerance = 0.5;   // (move) again if farther than this from the formation spot
+
+  // Base-team settings of the profiles (conf/profiles/*.conf); the defaults are profile passgrad's.
+  // The goalie catches a catchable ball that a teammate played last (the referee then calls a back
+  // pass: an indirect free kick for them), as UvA's deMeer5_goalie does; else it kicks it away.
+  bool goalie_catches_teammates_ball = false;
+  // The goalkeeper is among a midfielder's pass receivers (UvA's OBJECT_SET_TEAMMATES) or not
+  // (OBJECT_SET_TEAMMATES_NO_GOALIE).
+  bool pass_to_goalie = true;
+  // While our team has the ball in play, positions are computed for a ball this far further forward
+  // (UvA: WorldModel::getStrategicPosition, ball x + 5).
+  double possession_shift = 0.0;
+  // While our team has the ball, a player behind it may go up to the ball's x even if the offside
+  // margin would keep it further back (UvA: WorldModel::getStrategicPosition, dMaxX).
+  bool max_x_to_ball_when_ours = false;
 };
 
 struct DecisionContext {
@@ -36,7 +50,11 @@ bool selfInterceptsBall(const Situation& s);
 double offsideLineOf(const Situation& s);
 // The uniform number whose kick-off position is nearest the centre spot.
 int kickOffTaker(const FormationSet& formations);
-Vec2 strategicPositionOf(const Situation& s, const FormationSet& formations);
+Vec2 strategicPositionOf(const Situation& s, const FormationSet& formations, const DecisionSettings& settings = {});
+// Whether the player nearest to the ball (self included) is one of ours, among the known players.
+bool ballNearestToUs(const Situation& s);
+// The situation the pass selector chooses from: the teammates that are pass receivers.
+Situation passOptionsOf(const Situation& s, const DecisionSettings& settings);
 Intent kickableAction(const Situation& s, DecisionContext& context);
 
 }  // namespace pg

@@ -35,7 +35,9 @@ PlayerAgent::PlayerAgent(PlayerOptions options, FormationSet formations, std::ui
       log_(options_.log_dir, parseLogLevel(options_.log_level).value_or(LogLevel::Off)),
       passes_(std::make_unique<UniformPassSelector>()) {
   execution_.positioning_reserve = options_.stamina_reserve;
+  execution_.pass = skills::PassKick{options_.base.pass_end_speed, options_.base.lead_passes};
   wm_.setGoalie(options_.goalie);
+  wm_.setGhostRemoval(options_.base.ghost_removal);
 }
 
 PlayerAgent::~PlayerAgent() = default;
@@ -204,10 +206,9 @@ void PlayerAgent::trackPlayMode() {
 
 void PlayerAgent::act(bool with_done) {
   timing_.acted();
-  const Situation s = situationFrom(wm_, cycles_in_mode_);
+  const Situation s = situationFrom(wm_, cycles_in_mode_, options_.base.known_player_confidence);
   if (learner_) observePossession(s);
-  DecisionContext context{formations_, *passes_, rng_, {}};
-  context.settings.set_play_urgency_cycles = options_.set_play_urgency_cycles;
+  DecisionContext context{formations_, *passes_, rng_, decisionSettings()};
   const auto carried = kick_commitment_.carriedOver(timing_.cycleIndex(), s.ball_kickable);
   const Intent intent = carried ? *carried : decide(s, context);
   // A continued plan must finish within the kicks left (re-planned from scratch every cycle, a
@@ -225,6 +226,16 @@ void PlayerAgent::act(bool with_done) {
   if (with_done) datagram_ += "(done)";
   if (!datagram_.empty()) connection_.send(datagram_);
   if (log_.enabled(LogLevel::Debug)) log(LogLevel::Debug, describe(intent, commands));
+}
+
+DecisionSettings PlayerAgent::decisionSettings() const {
+  DecisionSettings settings;
+  settings.set_play_urgency_cycles = options_.set_play_urgency_cycles;
+  settings.goalie_catches_teammates_ball = options_.base.goalie_catches_teammates_ball;
+  settings.pass_to_goalie = options_.base.pass_to_goalie;
+  settings.possession_shift = options_.base.possession_shift;
+  settings.max_x_to_ball_when_ours = options_.base.max_x_to_ball_when_ours;
+  return settings;
 }
 
 void PlayerAgent::observePossession(const Situation& s) {

@@ -43,6 +43,7 @@ class PlayerAgent {
   void onThink();
   void act(bool with_done);
   void trackPlayMode();
+  DecisionSettings decisionSettings() const;
   void observePossession(const Situation& s);
   void finishGame();
   std::chrono::milliseconds nextTimeout() const;

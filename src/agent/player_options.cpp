@@ -1,8 +1,10 @@
 #include "agent/player_options.h"
 
 #include <boost/program_options.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace pg {
@@ -13,7 +15,8 @@ constexpr const char* kUsage =
     "usage: player --host H --port P --team NAME [--goalie] [--conf FILE] [--seed S] [--log-dir DIR]\n"
     "              [--log-level off|error|info|debug|trace] [--reconnect UNUM]\n"
     "              [--policy learn|greedy|random] [--weights DIR] [--temperature T] [--learning-rate EPS]\n"
-    "              [--episode-log FILE] [--decision-log FILE]";
+    "              [--episode-log FILE] [--decision-log FILE] [--reward-baseline none|running_mean]\n"
+    "              [--profile uva2003|passgrad|FILE] [base-team settings of a profile: see conf/profiles]";
 
 // Options that may appear on the command line and in the conf file.
 po::options_description describe(PlayerOptions& o) {
@@ -43,7 +46,20 @@ po::options_description describe(PlayerOptions& o) {
       ("init-attempts", po::value(&o.init_attempts), "how many times to send init")
       ("stamina-reserve", po::value(&o.stamina_reserve), "stamina kept when positioning")
       ("set-play-urgency", po::value(&o.set_play_urgency_cycles), "cycles before a second taker goes")
-      ("version", po::value(&o.version), "protocol version");
+      ("version", po::value(&o.version), "protocol version")
+      ("reward-baseline", po::value<std::string>(), "REINFORCE baseline: none or running_mean")
+      ("profile", po::value(&o.profile), "base-team profile: a name in conf/profiles, a file, or none")
+      ("known-player-confidence", po::value(&o.base.known_player_confidence),
+       "players count as known from this confidence on (0..1; 0: any remembered player)")
+      ("pass-candidates", po::value<std::string>(), "pass receivers: teammates (goalie included) or field_players")
+      ("goalie-catches-teammates-ball", po::value(&o.base.goalie_catches_teammates_ball),
+       "the goalie catches a ball a teammate played last (yes/no)")
+      ("possession-shift", po::value(&o.base.possession_shift), "metres the ball counts further forward while ours")
+      ("max-x-to-ball-when-ours", po::value(&o.base.max_x_to_ball_when_ours),
+       "players behind the ball may go up to it while ours (yes/no)")
+      ("pass-end-speed", po::value(&o.base.pass_end_speed), "ball speed at the receiver")
+      ("lead-passes", po::value(&o.base.lead_passes), "play passes ahead of a moving receiver (yes/no)")
+      ("ghost-removal", po::value<std::string>(), "missing players in view: fade or cone_edge");
   return d;
 }
 
@@ -56,6 +72,63 @@ std::string resolve(const std::string& path, const std::string& root) {
   if (root.empty() || fs::path(path).is_absolute() || fs::exists(path, ec)) return path;
   const fs::path candidate = fs::path(root) / path;
   return fs::exists(candidate, ec) ? candidate.string() : path;
+}
+
+// A profile name is looked up as conf/profiles/NAME.conf; a value with a '/' or ending in .conf is a file.
+std::variant<std::string, OptionsError> profileFile(const std::string& profile, const std::string& root) {
+  namespace fs = std::filesystem;
+  const bool is_file = profile.find('/') != std::string::npos || fs::path(profile).extension() == ".conf";
+  const std::string path = resolve(is_file ? profile : "conf/profiles/" + profile + ".conf", root);
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) return path;
+  if (is_file) return fail("cannot open profile file '" + path + "'");
+  std::string known;
+  fs::path folder = fs::path(path).parent_path();
+  if (!fs::is_directory(folder, ec) && !root.empty()) folder = fs::path(root) / "conf" / "profiles";
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder, ec))
+    if (entry.path().extension() == ".conf") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  return fail("unknown profile '" + profile + "' (no " + path + "; profiles: " + (known.empty() ? "none" : known) + ")");
+}
+
+// The profile's own settings, checked to be complete: a profile is a full description of a base team.
+std::variant<po::parsed_options, OptionsError> readProfile(const std::string& path, const po::options_description& d) {
+  std::ifstream in(path);
+  if (!in) return fail("cannot open profile file '" + path + "'");
+  try {
+    po::parsed_options parsed = po::parse_config_file(in, d, false);
+    std::set<std::string> given;
+    for (const auto& option : parsed.options) given.insert(option.string_key);
+    if (given.count("profile")) return fail("profile " + path + ": a profile cannot name another profile");
+    for (const auto& name : profileSettingNames())
+      if (!given.count(name)) return fail("profile " + path + " does not set '" + name + "'");
+    return parsed;
+  } catch (const po::error& e) {
+    return fail("profile " + path + ": " + e.what());
+  }
+}
+
+std::optional<std::string> stringOption(const po::variables_map& vm, const char* name) {
+  if (!vm.count(name)) return std::nullopt;
+  return vm[name].as<std::string>();
+}
+
+std::optional<std::string> applyBaseTeamChoices(const po::variables_map& vm, BaseTeamSettings& base) {
+  if (const auto v = stringOption(vm, "pass-candidates")) {
+    if (*v != "teammates" && *v != "field_players") return "pass-candidates must be teammates or field_players";
+    base.pass_to_goalie = *v == "teammates";
+  }
+  if (const auto v = stringOption(vm, "ghost-removal")) {
+    if (*v != "fade" && *v != "cone_edge") return "ghost-removal must be fade or cone_edge";
+    base.ghost_removal = *v == "fade" ? GhostRemoval::Fade : GhostRemoval::ConeEdge;
+  }
+  if (!(base.known_player_confidence >= 0.0 && base.known_player_confidence <= 1.0))
+    return "known-player-confidence must be in [0, 1]";
+  if (!(base.possession_shift >= 0.0 && base.possession_shift <= 20.0)) return "possession-shift must be in [0, 20] m";
+  if (!(base.pass_end_speed > 0.0 && base.pass_end_speed <= 3.0)) return "pass-end-speed must be in (0, 3]";
+  return std::nullopt;
 }
 
 std::optional<std::string> validate(const PlayerOptions& o) {
@@ -77,6 +150,13 @@ std::optional<std::string> validate(const PlayerOptions& o) {
 
 }  // namespace
 
+const std::vector<std::string>& profileSettingNames() {
+  static const std::vector<std::string> names = {
+      "known-player-confidence", "pass-candidates", "goalie-catches-teammates-ball", "formations",
+      "possession-shift", "max-x-to-ball-when-ours", "pass-end-speed", "lead-passes", "ghost-removal"};
+  return names;
+}
+
 OptionsResult parsePlayerOptions(const std::vector<std::string>& args, const std::string& project_root) {
   PlayerOptions o;
   po::options_description d = describe(o);
@@ -88,15 +168,31 @@ OptionsResult parsePlayerOptions(const std::vector<std::string>& args, const std
       text << kUsage << "\n\n" << d;
       return HelpRequested{text.str()};
     }
-    // The conf file named on the command line (or the default) fills what the command line left open.
+    // Then the profile (named on the command line, else in the conf file), then the conf file: each
+    // fills only what the ones before it left open.
     const bool conf_explicit = vm.count("conf") > 0;
     const std::string conf = resolve(conf_explicit ? vm["conf"].as<std::string>() : o.conf, project_root);
+    std::optional<po::parsed_options> conf_options;
     if (std::ifstream in(conf); in) {
-      po::store(po::parse_config_file(in, d, false), vm);
+      conf_options = po::parse_config_file(in, d, false);
     } else if (conf_explicit) {
       return fail("cannot open conf file '" + conf + "'");
     }
+    std::string profile = vm.count("profile") ? vm["profile"].as<std::string>() : "";
+    if (profile.empty() && conf_options)
+      for (const auto& option : conf_options->options)
+        if (option.string_key == "profile" && !option.value.empty()) profile = option.value.front();
+    if (!profile.empty() && profile != "none") {
+      const auto file = profileFile(profile, project_root);
+      if (const auto* error = std::get_if<OptionsError>(&file)) return *error;
+      auto parsed = readProfile(std::get<std::string>(file), d);
+      if (const auto* error = std::get_if<OptionsError>(&parsed)) return *error;
+      po::store(std::get<po::parsed_options>(parsed), vm);
+    }
+    if (conf_options) po::store(*conf_options, vm);
     po::notify(vm);
+    if (profile == "none") o.profile.clear();
+    if (auto err = applyBaseTeamChoices(vm, o.base)) return fail(*err);
   } catch (const po::error& e) {
     return fail(e.what());
   }
@@ -109,7 +205,7 @@ OptionsResult parsePlayerOptions(const std::vector<std::string>& args, const std
     const std::pair<const char*, const char*> learning_names[] = {
         {"policy", "policy"}, {"weights", "weights_dir"}, {"temperature", "temperature"},
         {"learning-rate", "learning_rate"}, {"episode-log", "episode_log"},
-        {"decision-log", "decision_log"}};
+        {"decision-log", "decision_log"}, {"reward-baseline", "reward_baseline"}};
     for (const auto& [option, name] : learning_names)
       if (vm.count(option)) learning::applyLearningOption(o.learning, name, vm[option].as<std::string>());
   } catch (const learning::LearningOptionsError& e) {

@@ -9,8 +9,25 @@
 #include <vector>
 
 #include "learning/learning_options.h"
+#include "worldmodel/ghost_removal.h"
 
 namespace pg {
+
+// How the base team plays where our team and UvA Trilearn Base 2003 differ (see conf/profiles/).
+// The defaults are profile passgrad's.
+struct BaseTeamSettings {
+  double known_player_confidence = 0.0;  // see situationFrom
+  bool pass_to_goalie = true;            // pass-candidates = teammates (true) or field_players
+  bool goalie_catches_teammates_ball = false;
+  double possession_shift = 0.0;
+  bool max_x_to_ball_when_ours = false;
+  double pass_end_speed = 1.0;
+  bool lead_passes = true;
+  GhostRemoval ghost_removal = GhostRemoval::Fade;
+};
+
+// The option names of the settings a profile must set (formations among them).
+const std::vector<std::string>& profileSettingNames();
 
 struct PlayerOptions {
   std::string host = "127.0.0.1";
@@ -34,6 +51,11 @@ struct PlayerOptions {
   int set_play_urgency_cycles = 10;   // after this long in our set play, the second nearest goes too
   int version = 19;
   bool handle_stop_signals = false;   // set by main: SIGINT/SIGTERM end the game cleanly (bye, save)
+
+  // The base-team profile (conf/profiles/NAME.conf, or a file): it sets every field of `base` and
+  // `formations`. Empty: none (the defaults below, which are profile passgrad's).
+  std::string profile;
+  BaseTeamSettings base;
 
   learning::LearningOptions learning;
 };

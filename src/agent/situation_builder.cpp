@@ -22,7 +22,7 @@ learning::SeenPlayer seen(const KnownPlayer& k) {
 
 }  // namespace
 
-Situation situationFrom(const WorldModel& wm, int cycles_in_mode) {
+Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_player_confidence) {
   Situation s;
   s.cycle = wm.cycle();
   s.mode = wm.playMode();
@@ -51,14 +51,19 @@ Situation situationFrom(const WorldModel& wm, int cycles_in_mode) {
   // choice of who goes for the ball (selfInterceptsBall) reads it.
   const bool intercepts_read =
       (s.mode == PlayMode::PlayOn || s.mode == PlayMode::DropBall) && s.ball_known && !s.ball_kickable;
+  const auto known_enough = [&](const Player* p) {
+    if (p == nullptr) return false;
+    const double confidence = p->confidence(now);
+    return confidence > 0.0 && confidence >= known_player_confidence;
+  };
   for (const Player* p : wm.teammates()) {
-    if (p == nullptr || p->confidence(now) <= 0.0) continue;
+    if (!known_enough(p)) continue;
     KnownPlayer k = known(*p);
     if (intercepts_read) k.intercept_cycles = wm.playerIntercept(*p).cycles;
     s.teammates.push_back(k);
   }
   for (const Player* p : wm.opponents())
-    if (p != nullptr && p->confidence(now) > 0.0) s.opponents.push_back(known(*p));
+    if (known_enough(p)) s.opponents.push_back(known(*p));
   return s;
 }
 

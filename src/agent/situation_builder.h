@@ -9,7 +9,10 @@ namespace pg {
 // Ball confidence needed to act on the ball's position rather than look for it.
 inline constexpr double kBallKnownConfidence = 0.85;
 
-Situation situationFrom(const WorldModel& wm, int cycles_in_mode);
+// Players enter the situation when their confidence is above 0 and at least `known_player_confidence`
+// (UvA Trilearn iterates only over players with confidence >= player_conf_thr, 0.85 in its
+// player.conf: seen in the last 15 cycles; 0 keeps every player seen in the last 99 cycles).
+Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_player_confidence = 0.0);
 
 // The learner's snapshot: every known teammate (self excluded) and opponent.
 learning::WorldView worldViewFrom(const Situation& s);

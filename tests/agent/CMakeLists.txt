@@ -1,7 +1,8 @@
 # Decision, timing and options tests need only agent_core (hand-built situations, no world model).
 if(TARGET agent_core AND TARGET learning)
   passgrad_add_test(agent_test
-    SOURCES player_options_test.cpp action_timing_test.cpp decision_test.cpp set_play_test.cpp
+    SOURCES player_options_test.cpp profile_options_test.cpp action_timing_test.cpp decision_test.cpp
+            set_play_test.cpp base_team_decision_test.cpp
     LIBS agent_core)
   target_compile_definitions(agent_test PRIVATE PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
@@ -15,6 +16,11 @@ if(TARGET agent)
   passgrad_add_test(agent_connection_test SOURCES server_connection_test.cpp LIBS agent)
   # Boost.Asio's templates trip GCC's -Wnull-dereference (false positives inside the library).
   set_source_files_properties(server_connection_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+endif()
+
+# The situation the decision reads, built from a fed world model.
+if(TARGET agent)
+  passgrad_add_test(agent_situation_test SOURCES situation_builder_test.cpp LIBS agent)
 endif()
 
 # The sense-think-act loop against a scripted server replaying real-server datagrams.

@@ -19,6 +19,8 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 extern char** environ;
@@ -82,7 +84,7 @@ struct ShortGame {
 };
 
 // A 200-cycle synch game of two teams of `player`s, the players started `gap` apart.
-ShortGame playShortGame(const fs::path& dir, std::chrono::milliseconds gap) {
+ShortGame playShortGame(const fs::path& dir, std::chrono::milliseconds gap, const std::string& profile = "uva2003") {
   const fs::path bin = PASSGRAD_BIN_DIR;
   const fs::path root = PASSGRAD_SOURCE_DIR;
   fs::create_directories(dir);
@@ -105,8 +107,7 @@ ShortGame playShortGame(const fs::path& dir, std::chrono::milliseconds gap) {
       std::vector<std::string> args{(bin / "player").string(), "--host", "127.0.0.1", "--port", std::to_string(port),
                                     "--team", team, "--seed", std::to_string(unum), "--policy", "random",
                                     "--episode-log", "none", "--weights", (dir / "weights").string(),
-                                    "--conf", (root / "conf/player.conf").string(),
-                                    "--formations", (root / "conf/formations.conf").string(),
+                                    "--conf", (root / "conf/player.conf").string(), "--profile", profile,
                                     "--learning-conf", (root / "conf/learning.conf").string(),
                                     "--server-timeout", "5"};
       if (unum == 1) args.push_back("--goalie");
@@ -156,6 +157,40 @@ TEST(GameIntegration, TwoTeamsPlayAShortSynchGameToTheEnd) {
   EXPECT_EQ(m[4].str(), "Beta");
   EXPECT_EQ(game.clean_exits, 22) << "player output in " << dir;
   if (!HasFailure()) fs::remove_all(dir);
+}
+
+// Where left player `unum` stood in the last show record before the kick-off (its kick-off position).
+std::optional<std::pair<double, double>> kickOffPosition(const std::string& shows, int unum) {
+  std::optional<std::pair<double, double>> found;
+  std::istringstream in(shows);
+  const std::regex player("\\(\\(l " + std::to_string(unum) + "\\) \\S+ \\S+ (\\S+) (\\S+)");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("(show 0 ", 0) != 0) continue;
+    std::smatch m;
+    if (std::regex_search(line, m, player)) found = std::pair(std::stod(m[1]), std::stod(m[2]));
+  }
+  return found;
+}
+
+// Both base-team profiles play a short game to the end, each from its own formation.
+TEST(GameIntegration, EachProfilePlaysAShortGameInItsFormation) {
+  if (!programsBuilt()) GTEST_SKIP() << "needs build/bin/soccer_server and build/bin/player";
+  // Midfielder 6's kick-off position: UvA's FT_INITIAL (-8, 0), ours (-18, -20).
+  for (const auto& [profile, x, y] : {std::tuple{std::string("uva2003"), -8.0, 0.0},
+                                      std::tuple{std::string("passgrad"), -18.0, -20.0}}) {
+    SCOPED_TRACE(profile);
+    const fs::path dir = testDir("profile_" + profile);
+    const ShortGame game = playShortGame(dir, std::chrono::milliseconds(15), profile);
+    ASSERT_TRUE(game.server_status.has_value()) << game.server_out;
+    EXPECT_EQ(*game.server_status, 0) << game.server_out;
+    EXPECT_EQ(game.clean_exits, 22) << "player output in " << dir;
+    const auto six = kickOffPosition(game.shows, 6);
+    ASSERT_TRUE(six.has_value()) << "no show record before the kick-off in " << dir;
+    EXPECT_NEAR(six->first, x, 0.5);
+    EXPECT_NEAR(six->second, y, 0.5);
+    EXPECT_GT(std::count(game.shows.begin(), game.shows.end(), '\n'), 190);
+    if (!HasFailure()) fs::remove_all(dir);
+  }
 }
 
 // The same seeds give the same game, however the players' connections are spread in time.

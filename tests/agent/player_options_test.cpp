@@ -104,7 +104,8 @@ TEST(PlayerOptions, LearningOptionsOverrideTheLearningConf) {
 
 TEST(PlayerOptions, ProjectConfFilesAreValid) {
   const std::string root = PASSGRAD_SOURCE_DIR;
-  const auto r = parsePlayerOptions(std::vector<std::string>{"--conf", root + "/conf/player.conf"});
+  // Its profile (conf/profiles/) is found under the project root, as the player finds it.
+  const auto r = parsePlayerOptions(std::vector<std::string>{"--conf", root + "/conf/player.conf"}, root);
   ASSERT_TRUE(std::holds_alternative<PlayerOptions>(r)) << std::get<OptionsError>(r).message;
 }
 
@@ -132,7 +133,7 @@ TEST(PlayerOptions, RelativeConfPathsFallBackToTheProjectRoot) {
   const auto r = parsePlayerOptions(std::vector<std::string>{"--conf", "conf/player.conf"}, root);
   ASSERT_TRUE(std::holds_alternative<PlayerOptions>(r)) << std::get<OptionsError>(r).message;
   const auto& o = std::get<PlayerOptions>(r);
-  EXPECT_EQ(o.formations, root + "/conf/formations.conf");
+  EXPECT_EQ(o.formations, root + "/conf/formations-uva2003.conf");  // the default profile's
   EXPECT_EQ(o.learning_conf, root + "/conf/learning.conf");
   // Without a root, an explicit relative conf that is not there is an error.
   EXPECT_TRUE(std::holds_alternative<OptionsError>(

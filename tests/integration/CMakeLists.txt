@@ -10,6 +10,7 @@ if(TARGET agent AND TARGET skills AND TARGET worldmodel AND TARGET soccer_server
 
   passgrad_add_test(live_integration_test SERIAL
     SOURCES live_support.cpp live_scenario.cpp live_localisation_test.cpp live_ball_test.cpp live_realtime_test.cpp
+            live_base_team_test.cpp
     LIBS worldmodel server_net common
     LABELS live)
   target_compile_definitions(live_integration_test PRIVATE PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -21,10 +21,14 @@ std::string fileText(const std::filesystem::path& path, std::size_t limit = 1500
 }
 
 // The trainer's placement: our player, the ball (with its velocity), then play on.
-std::vector<std::string> placementCommands(const Placement& p, bool right_side) {
+std::vector<std::string> placementCommands(const Placement& p, bool right_side,
+                                           const std::optional<TeammateSpec>& mate) {
   std::vector<std::string> c;
   c.push_back("(move (player Live 1) " + number(p.self.x()) + " " + number(p.self.y()) + " " + number(p.body) +
               " 0 0)");
+  if (mate)
+    c.push_back("(move (player Live 2) " + number(mate->position.x()) + " " + number(mate->position.y()) + " " +
+                number(mate->body) + " 0 0)");
   c.push_back("(move (ball) " + number(p.ball.x()) + " " + number(p.ball.y()) + " 0 " + number(p.ball_vel.x()) +
               " " + number(p.ball_vel.y()) + ")");
   // The standing opponent of the right-side case is kept far from the scene.
@@ -56,7 +60,7 @@ ScenarioResult runScenario(const ScenarioSpec& spec) {
   ServerProcess server(dir.path(), spec.synch, spec.server_args);
   Trainer trainer(server.trainerPort());
   const auto csv = dir.path() / "live.csv";
-  std::unique_ptr<ChildProcess> other, player;
+  std::unique_ptr<ChildProcess> other, player, mate;
   const auto startOurs = [&] {
     if (!spec.real_player) {
       player = startScenarioPlayer(server, dir.path(), "Live", spec.scenario, csv, spec.args);
@@ -80,8 +84,12 @@ ScenarioResult runScenario(const ScenarioSpec& spec) {
     if (placed_at < 0) {
       if (frames.size() > 1000) stop = true;  // the player never connected: give up (not completed)
       if (!now.find("Live", 1)) return {};
+      if (spec.teammate && !mate)
+        mate = startScenarioPlayer(server, dir.path(), "Live", spec.teammate->scenario, dir.path() / "mate.csv",
+                                   spec.teammate->args);
+      if (spec.teammate && !now.find("Live", 2)) return {};
       placed_at = now.time;
-      return placementCommands(spec.placement, spec.right_side);
+      return placementCommands(spec.placement, spec.right_side, spec.teammate);
     }
     if (now.time >= placed_at + spec.cycles) stop = true;
     const int since = now.time - placed_at;
@@ -98,6 +106,7 @@ ScenarioResult runScenario(const ScenarioSpec& spec) {
   result.completed = trainer.run(script, 100000, limit) && placed_at >= 0;
 
   if (player) player->stop();
+  if (mate) mate->stop();
   if (other) other->stop();
   server.stop();
   result.start_time = placed_at + 1;

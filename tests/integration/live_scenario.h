@@ -18,6 +18,14 @@ struct Placement {
   Vec2 ball_vel = Vec2::Zero();
 };
 
+// A scenario player of our own team ("Live" 2), started after ours and placed with it.
+struct TeammateSpec {
+  std::string scenario;
+  std::vector<std::string> args;
+  Vec2 position = Vec2::Zero();  // global
+  double body = 0.0;
+};
+
 struct ScenarioSpec {
   std::string scenario;               // scenario_player --scenario
   bool real_player = false;           // run build/bin/player (its own decisions) instead
@@ -30,6 +38,7 @@ struct ScenarioSpec {
   // More ball placements (global, at rest), one every `ball_period` cycles after the start.
   std::vector<Vec2> later_balls;
   int ball_period = 10;
+  std::optional<TeammateSpec> teammate;
 };
 
 struct ScenarioResult {
