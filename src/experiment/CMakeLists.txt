@@ -14,6 +14,7 @@ add_library(experiment
   results/merge.cpp
   series/progress.cpp
   series/series_settings.cpp
+  series/profile_file.cpp
   series/learning_series.cpp
   series/evaluation_series.cpp
   report/table1.cpp
@@ -21,6 +22,9 @@ add_library(experiment
   report/choice_rewards.cpp
   report/figures.cpp
   report/run_report.cpp
+  ablation/ablation_variants.cpp
+  ablation/ablation_run.cpp
+  ablation/ablation_report.cpp
   cli/command_line.cpp
   cli/run_commands.cpp
 )

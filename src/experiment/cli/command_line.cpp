@@ -1,5 +1,7 @@
 #include "experiment/cli/command_line.h"
 
+#include "experiment/series/profile_file.h"
+
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
@@ -12,7 +14,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: experiment play|learn|evaluate|table1|report|merge [options]   (experiment COMMAND --help for details)";
+    "usage: experiment play|learn|evaluate|table1|ablation|report|merge [options]   (experiment COMMAND --help for "
+    "details)";
 
 struct CommandUsage {
   const char* name;
@@ -26,6 +29,8 @@ constexpr CommandUsage kUsages[] = {
     {"evaluate", "usage: experiment evaluate --weights DIR|none --games 30 --out DIR [--jobs J] [--seed S]"},
     {"table1", "usage: experiment table1 --out runs/NAME [--games-learn 50] [--games-eval 30] [--jobs J] "
                "[--checkpoints 0,5,10,30,50]"},
+    {"ablation", "usage: experiment ablation --out runs/NAME [--profile uva2003] [--against passgrad] "
+                 "[--games-learn 10] [--games-eval 30] [--checkpoint 10] [--jobs J]"},
     {"report", "usage: experiment report --out runs/NAME [--checkpoints 0,5,10,30,50]"},
     {"merge", "usage: experiment merge --out FILE [--side-column evaluated_side|learning_side] RESULT.csv..."},
 };
@@ -51,6 +56,7 @@ struct GameOptionValues {
   bool keep_text_logs = false;
   bool no_gzip = false;
   int attempts = 2;
+  std::string profile = kDefaultProfile;
 };
 
 void addGameOptions(po::options_description& d, GameOptionValues& v) {
@@ -65,7 +71,9 @@ void addGameOptions(po::options_description& d, GameOptionValues& v) {
       ("player-arg", po::value(&v.player_args)->composing(), "extra argument for every player")
       ("keep-text-logs", po::bool_switch(&v.keep_text_logs), "keep the .rcl of series games")
       ("no-gzip", po::bool_switch(&v.no_gzip), "leave the .rcg of series games uncompressed")
-      ("attempts", po::value(&v.attempts), "times a failing game is tried (default 2)");
+      ("attempts", po::value(&v.attempts), "times a failing game is tried (default 2)")
+      ("profile", po::value(&v.profile), "base-team profile of both teams: a name in conf/profiles (uva2003, "
+                                         "passgrad) or a file (default uva2003, the paper's base team)");
 }
 
 GameSettings toSettings(const GameOptionValues& v, const InstallPaths& install) {
@@ -85,6 +93,11 @@ GameSettings toSettings(const GameOptionValues& v, const InstallPaths& install) 
   s.keep_text_logs = v.keep_text_logs;
   s.gzip_game_logs = !v.no_gzip;
   s.attempts = v.attempts;
+  try {
+    s.profile = resolveProfile(v.profile, s.working_dir);
+  } catch (const std::runtime_error& e) {
+    throw ParseFailure{e.what()};
+  }
   return s;
 }
 
@@ -197,6 +210,8 @@ Command parseLearn(const std::vector<std::string>& args, const InstallPaths& ins
        "games after which the weights are kept (default 5,10,30,50 up to --games, and --games)")
       ("temperature", po::value(&c.temperature)->default_value(10.0), "T while learning")
       ("learning-rate", po::value(&c.learning_rate)->default_value(0.1), "epsilon")
+      ("reward-baseline", po::value(&c.reward_baseline), "REINFORCE baseline of the learners: none (the paper's "
+                                                         "rule) or running_mean (default: conf/learning.conf)")
       ("jobs", po::value(&jobs), "ignored: learning games run one after another");
   addGameOptions(d, game);
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("learn", d)};
@@ -218,6 +233,8 @@ Command parseLearn(const std::vector<std::string>& args, const InstallPaths& ins
   }
   if (c.temperature <= 0.0) throw ParseFailure{"--temperature must be positive"};
   if (c.learning_rate < 0.0) throw ParseFailure{"--learning-rate must not be negative"};
+  if (!c.reward_baseline.empty() && !validRewardBaseline(c.reward_baseline))
+    throw ParseFailure{"--reward-baseline must be none or running_mean"};
   return c;
 }
 
@@ -259,7 +276,8 @@ Command parseTable1(const std::vector<std::string>& args, const InstallPaths& in
       ("jobs", po::value(&c.jobs)->default_value(1), "evaluation games played at the same time")
       ("seed", po::value(&c.seed)->default_value(1), "base seed")
       ("checkpoints", po::value(&checkpoints), "N values to evaluate (default 0,5,10,30,50)")
-      ("eval-temperature", po::value(&temperature), "greedy temperature (default: the player's, 0.01)");
+      ("eval-temperature", po::value(&temperature), "greedy temperature (default: the player's, 0.01)")
+      ("reward-baseline", po::value(&c.reward_baseline), "REINFORCE baseline of the learners: none or running_mean");
   addGameOptions(d, game);
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("table1", d)};
   parse(args, d);
@@ -273,6 +291,41 @@ Command parseTable1(const std::vector<std::string>& args, const InstallPaths& in
     throw ParseFailure{"--checkpoints must not exceed --games-learn (" + std::to_string(c.games_learn) + ")"};
   if (temperature < 0.0) throw ParseFailure{"--eval-temperature must be positive"};
   if (temperature > 0.0) c.eval_temperature = temperature;
+  if (!c.reward_baseline.empty() && !validRewardBaseline(c.reward_baseline))
+    throw ParseFailure{"--reward-baseline must be none or running_mean"};
+  return c;
+}
+
+Command parseAblation(const std::vector<std::string>& args, const InstallPaths& install) {
+  GameOptionValues game;
+  AblationCommand c;
+  std::string out, against = "passgrad";
+  po::options_description d("ablation options");
+  d.add_options()("help", "print this help")("out", po::value(&out)->required(), "run folder, e.g. runs/NAME")
+      ("against", po::value(&against), "profile whose values the flipped settings take (default passgrad)")
+      ("games-learn", po::value(&c.games_learn)->default_value(10), "learning games per variant")
+      ("games-eval", po::value(&c.games_eval)->default_value(30), "evaluation games per checkpoint and variant")
+      ("checkpoint", po::value(&c.checkpoint)->default_value(10), "N of the evaluation after learning")
+      ("jobs", po::value(&c.jobs)->default_value(1), "evaluation games played at the same time")
+      ("seed", po::value(&c.seed)->default_value(1), "base seed");
+  addGameOptions(d, game);
+  if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("ablation", d)};
+  parse(args, d);
+  c.game = toSettings(game, install);
+  c.profile_name = fs::path(game.profile).stem().string();
+  try {
+    c.other_profile = resolveProfile(against, c.game.working_dir);
+  } catch (const std::runtime_error& e) {
+    throw ParseFailure{e.what()};
+  }
+  c.other_name = c.other_profile.stem().string();
+  if (c.other_profile == c.game.profile) throw ParseFailure{"--against must name another profile than --profile"};
+  c.out = absolute(out);
+  requirePositive(c.games_learn, "--games-learn");
+  requirePositive(c.games_eval, "--games-eval");
+  requirePositive(c.checkpoint, "--checkpoint");
+  requirePositive(c.jobs, "--jobs");
+  if (c.checkpoint > c.games_learn) throw ParseFailure{"--checkpoint must not exceed --games-learn"};
   return c;
 }
 
@@ -357,6 +410,7 @@ Command parseCommandLine(const std::vector<std::string>& args, const InstallPath
     if (command == "learn") return parseLearn(rest, install);
     if (command == "evaluate") return parseEvaluate(rest, install);
     if (command == "table1") return parseTable1(rest, install);
+    if (command == "ablation") return parseAblation(rest, install);
     if (command == "report") return parseReport(rest);
     if (command == "merge") return parseMerge(rest);
     if (command == "--help" || command == "help" || command == "-h") return HelpText{kUsage};

@@ -30,6 +30,7 @@ struct LearnCommand {
   std::vector<int> checkpoints = {5, 10, 30, 50};
   double temperature = 10.0;
   double learning_rate = 0.1;
+  std::string reward_baseline;  // empty: the player's default
   bool jobs_given = false;
 };
 
@@ -52,6 +53,20 @@ struct Table1Command {
   std::uint64_t seed = 1;
   std::vector<int> checkpoints = {0, 5, 10, 30, 50};
   std::optional<double> eval_temperature;
+  std::string reward_baseline;
+};
+
+struct AblationCommand {
+  GameSettings game;  // game.profile: the profile under study
+  std::string profile_name;
+  std::filesystem::path other_profile;
+  std::string other_name;
+  std::filesystem::path out;
+  int games_learn = 10;
+  int games_eval = 30;
+  int checkpoint = 10;
+  int jobs = 1;
+  std::uint64_t seed = 1;
 };
 
 struct ReportCommand {
@@ -74,8 +89,8 @@ struct UsageError {
   std::string usage;
 };
 
-using Command = std::variant<PlayCommand, LearnCommand, EvaluateCommand, Table1Command, ReportCommand, MergeCommand,
-                             HelpText, UsageError>;
+using Command = std::variant<PlayCommand, LearnCommand, EvaluateCommand, Table1Command, AblationCommand,
+                             ReportCommand, MergeCommand, HelpText, UsageError>;
 
 // Where the binaries and conf/ are found when no option says otherwise.
 struct InstallPaths {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "experiment/ablation/ablation_run.h"
 #include "experiment/report/run_report.h"
 #include "experiment/results/merge.h"
 #include "experiment/results/results_file.h"
@@ -59,6 +60,7 @@ int play(const PlayCommand& c, std::ostream& out, std::ostream& log) {
   spec.left = c.left;
   spec.right = c.right;
   for (TeamSetup* team : {&spec.left, &spec.right}) {
+    if (!c.game.profile.empty()) team->extra_args.insert(team->extra_args.end(), {"--profile", c.game.profile.string()});
     team->extra_args.insert(team->extra_args.end(), c.game.player_args.begin(), c.game.player_args.end());
     team->extra_args.insert(team->extra_args.end(), {"--log-dir", c.out.string()});
   }
@@ -107,6 +109,7 @@ int learn(const LearnCommand& c, std::ostream& log) {
   LearningConfig config = learningConfig(c.out, c.games, c.seed, c.checkpoints, c.game);
   config.temperature = c.temperature;
   config.learning_rate = c.learning_rate;
+  config.reward_baseline = c.reward_baseline;
   PortAllocator ports = makePorts();
   const auto records = runLearning(config, ports, log);
   const SeriesSummary s = summarize(records);
@@ -146,7 +149,9 @@ int table1(const Table1Command& c, std::ostream& log) {
   std::copy_if(c.checkpoints.begin(), c.checkpoints.end(), std::back_inserter(learn_checkpoints),
                [](int n) { return n > 0; });
   log << "table1: learning, " << c.games_learn << " games\n";
-  runLearning(learningConfig(c.out, c.games_learn, c.seed, learn_checkpoints, c.game), ports, log);
+  LearningConfig learning = learningConfig(c.out, c.games_learn, c.seed, learn_checkpoints, c.game);
+  learning.reward_baseline = c.reward_baseline;
+  runLearning(learning, ports, log);
   for (const int n : c.checkpoints) {
     log << "table1: evaluation of N = " << n << ", " << c.games_eval << " games\n";
     EvaluateCommand e;
@@ -160,6 +165,26 @@ int table1(const Table1Command& c, std::ostream& log) {
     runEvaluation(evaluationConfig(e), ports, log);
   }
   for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "table1: wrote " << file.string() << "\n";
+  return 0;
+}
+
+int ablation(const AblationCommand& c, std::ostream& log) {
+  requirePrograms(c.game);
+  const RunFolderLock lock(c.out);
+  AblationConfig config;
+  config.out = c.out;
+  config.profile_name = c.profile_name;
+  config.profile_file = c.game.profile;
+  config.other_name = c.other_name;
+  config.other_file = c.other_profile;
+  config.games_learn = c.games_learn;
+  config.games_eval = c.games_eval;
+  config.checkpoint = c.checkpoint;
+  config.jobs = c.jobs;
+  config.seed = c.seed;
+  config.game = c.game;
+  PortAllocator ports = makePorts();
+  for (const auto& file : runAblation(config, ports, log)) log << "ablation: wrote " << file.string() << "\n";
   return 0;
 }
 
@@ -183,6 +208,7 @@ struct Dispatch {
   int operator()(const LearnCommand& c) const { return learn(c, log); }
   int operator()(const EvaluateCommand& c) const { return evaluate(c, log); }
   int operator()(const Table1Command& c) const { return table1(c, log); }
+  int operator()(const AblationCommand& c) const { return ablation(c, log); }
   int operator()(const ReportCommand& c) const { return report(c, log); }
   int operator()(const MergeCommand& c) const { return merge(c, log); }
   int operator()(const HelpText& h) const {

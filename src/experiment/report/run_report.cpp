@@ -59,6 +59,19 @@ std::string checkpointWeightsMarkdown(const fs::path& run, const std::vector<int
   return rows > 0 ? md.str() : "No checkpoint weights yet.\n";
 }
 
+// "profile PATH fnv1a64:HEX" of learn_settings.txt, as "NAME (PATH)".
+std::string profileOfRun(const fs::path& run) {
+  std::istringstream in(readTextFile(run / "learn_settings.txt"));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("profile ", 0) != 0) continue;
+    std::istringstream words(line.substr(8));
+    std::string path;
+    words >> path;
+    return path == "default" ? "the player's default (conf/player.conf)" : fs::path(path).stem().string() + " (" + path + ")";
+  }
+  return "not recorded";
+}
+
 }  // namespace
 
 std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>& checkpoints, std::ostream& log) {
@@ -92,6 +105,7 @@ std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>
   std::ostringstream md;
   md << "# Table 1: evaluation after N learning games\n\n"
      << "Learning games played: " << learned.records.size() << " (" << (run / "learn.csv").string() << ").\n"
+     << "Base team of both sides: profile " << profileOfRun(run) << ".\n"
      << "Each row: the team with the weights after N learning games and a low temperature against the random-pass "
         "team (N = 0: random-pass against random-pass), sides alternating. W-D-L and goals are the evaluated "
         "team's. The interval is the 95 % Wilson score interval of the win rate; p is the exact one-sided binomial "

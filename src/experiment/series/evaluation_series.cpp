@@ -56,7 +56,7 @@ std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAlloca
   std::ostringstream settings;
   settings << "weights " << (config.weights ? config.weights->string() : std::string("none")) << "\nseed "
            << config.seed << "\ntemperature " << config.temperature.value_or(0.0) << "\nhalf_time "
-           << config.game.half_time.value_or(0.0) << "\n";
+           << config.game.half_time.value_or(0.0) << "\n" << profileSettingsLine(config.game);
   checkSettingsFile(config.out / "eval_settings.txt", settings.str());
   ResultsWriter writer(evaluationResults(config.out), evaluationCsvHeader());
   if (writer.existing().dropped_partial_row)

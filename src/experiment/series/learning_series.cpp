@@ -78,14 +78,17 @@ std::vector<GameRecord> runLearning(const LearningConfig& config, PortAllocator&
   fs::create_directories(layout.episodes());
   std::ostringstream settings;
   settings << "seed " << config.seed << "\ntemperature " << config.temperature << "\nlearning_rate "
-           << config.learning_rate << "\nhalf_time " << config.game.half_time.value_or(0.0) << "\n";
+           << config.learning_rate << "\nhalf_time " << config.game.half_time.value_or(0.0) << "\n"
+           << profileSettingsLine(config.game);
+  if (!config.reward_baseline.empty()) settings << "reward_baseline " << config.reward_baseline << "\n";
   checkSettingsFile(config.out / "learn_settings.txt", settings.str());
   ResultsWriter writer(layout.results(), learningCsvHeader());
   std::vector<GameRecord> records = writer.existing().records;
   if (writer.existing().dropped_partial_row) log << "learn: ignoring a torn last row of " << layout.results() << "\n";
 
-  const TeamSetup learner{kLearningTeam, "learn", layout.weights(), config.temperature, config.learning_rate,
-                          (layout.episodes() / "mf_{unum}.csv").string(), {}, std::nullopt};
+  TeamSetup learner{kLearningTeam, "learn", layout.weights(), config.temperature, config.learning_rate,
+                    (layout.episodes() / "mf_{unum}.csv").string(), {}, std::nullopt};
+  if (!config.reward_baseline.empty()) learner.extra_args = {"--reward-baseline", config.reward_baseline};
   const TeamSetup random_team{kRandomTeam, "random", std::nullopt, std::nullopt, std::nullopt, std::string("none"), {},
                               std::nullopt};
 

@@ -19,6 +19,7 @@ struct LearningConfig {
   std::vector<int> checkpoints = {5, 10, 30, 50};
   double temperature = 10.0;
   double learning_rate = 0.1;
+  std::string reward_baseline;  // none | running_mean for the learners; empty: the player's default
   GameSettings game;
 };
 

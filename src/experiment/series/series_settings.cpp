@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "experiment/run/child_process.h"
+#include "experiment/series/profile_file.h"
 #include "experiment/util/files.h"
 
 namespace pg::experiment {
@@ -12,6 +13,10 @@ namespace fs = std::filesystem;
 std::uint64_t learningSeed(std::uint64_t base, int game) { return base + static_cast<std::uint64_t>(game); }
 std::uint64_t evaluationSeed(std::uint64_t base, int game) {
   return base + 100000 + static_cast<std::uint64_t>(game);
+}
+
+std::string profileSettingsLine(const GameSettings& settings) {
+  return "profile " + (settings.profile.empty() ? std::string("default") : profileFingerprint(settings.profile)) + "\n";
 }
 
 GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, const TeamSetup& opponent,
@@ -24,6 +29,7 @@ GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, 
   spec.left = subject_left ? subject : opponent;
   spec.right = subject_left ? opponent : subject;
   for (TeamSetup* team : {&spec.left, &spec.right}) {
+    if (!settings.profile.empty()) team->extra_args.insert(team->extra_args.end(), {"--profile", settings.profile.string()});
     team->extra_args.insert(team->extra_args.end(), settings.player_args.begin(), settings.player_args.end());
     team->extra_args.insert(team->extra_args.end(), {"--log-dir", game_dir.string()});
   }

@@ -20,6 +20,8 @@ struct GameSettings {
   std::chrono::seconds timeout{0};
   std::vector<std::string> server_args;
   std::vector<std::string> player_args;
+  // The base-team profile file of both teams (--profile for every player); empty: the player's default.
+  std::filesystem::path profile;
   bool keep_text_logs = false;  // keep the .rcl of series games (the .rcg is always kept)
   bool gzip_game_logs = true;   // gzip the .rcg of series games (a full game is about 20 MB, 2 MB gzipped)
   int attempts = 2;             // a game that fails (timeout, crash) is played again once
@@ -38,6 +40,9 @@ inline Side subjectSide(int game) { return game % 2 == 1 ? Side::Left : Side::Ri
 // same for every checkpoint, so the checkpoints meet the same random draws).
 std::uint64_t learningSeed(std::uint64_t base, int game);
 std::uint64_t evaluationSeed(std::uint64_t base, int game);
+
+// The settings-file line that pins the profile of a series ("profile PATH fnv1a64:HEX").
+std::string profileSettingsLine(const GameSettings& settings);
 
 // A spec for one game of a series with the subject team on `subjectSide(game)`.
 GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, const TeamSetup& opponent,
