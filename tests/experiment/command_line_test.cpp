@@ -50,6 +50,31 @@ TEST(CommandLine, Table1Defaults) {
   EXPECT_EQ(t->games_eval, 30);
   EXPECT_EQ(t->jobs, 1);
   EXPECT_EQ(t->checkpoints, (std::vector<int>{0, 5, 10, 30, 50}));
+  // The paper's base team by default; another profile by name or as a file.
+  EXPECT_EQ(t->game.profile, "/opt/pg/conf/profiles/uva2003.conf");
+  EXPECT_TRUE(t->reward_baseline.empty());
+  const auto other = parse({"table1", "--out", "/tmp/run", "--profile", "passgrad", "--reward-baseline", "running_mean"});
+  ASSERT_TRUE(std::get_if<Table1Command>(&other)) << errorOf(other);
+  EXPECT_EQ(std::get<Table1Command>(other).game.profile, "/opt/pg/conf/profiles/passgrad.conf");
+  EXPECT_EQ(std::get<Table1Command>(other).reward_baseline, "running_mean");
+  const auto file = parse({"learn", "--out", "/tmp/run", "--profile", "/tmp/mine.conf"});
+  ASSERT_TRUE(std::get_if<LearnCommand>(&file)) << errorOf(file);
+  EXPECT_EQ(std::get<LearnCommand>(file).game.profile, "/tmp/mine.conf");
+}
+
+TEST(CommandLine, AblationDefaults) {
+  const auto c = parse({"ablation", "--out", "/tmp/abl"});
+  const auto* a = std::get_if<AblationCommand>(&c);
+  ASSERT_TRUE(a) << errorOf(c);
+  EXPECT_EQ(a->profile_name, "uva2003");
+  EXPECT_EQ(a->game.profile, "/opt/pg/conf/profiles/uva2003.conf");
+  EXPECT_EQ(a->other_name, "passgrad");
+  EXPECT_EQ(a->other_profile, "/opt/pg/conf/profiles/passgrad.conf");
+  EXPECT_EQ(a->games_learn, 10);
+  EXPECT_EQ(a->games_eval, 30);
+  EXPECT_EQ(a->checkpoint, 10);
+  EXPECT_NE(errorOf(parse({"ablation", "--out", "a", "--checkpoint", "20"})).find("checkpoint"), std::string::npos);
+  EXPECT_NE(errorOf(parse({"ablation", "--out", "a", "--against", "uva2003"})).find("another"), std::string::npos);
 }
 
 TEST(CommandLine, LearnAndEvaluate) {
@@ -91,6 +116,20 @@ TEST(CommandLine, Errors) {
             std::string::npos);
   EXPECT_NE(errorOf(parse({"table1", "--out", "r", "--games-learn", "20"})).find("exceed"), std::string::npos);
   EXPECT_NE(errorOf(parse({"merge", "--out", "m.csv"})).find("input"), std::string::npos);
+  EXPECT_NE(errorOf(parse({"learn", "--out", "r", "--reward-baseline", "median"})).find("reward-baseline"),
+            std::string::npos);
+  EXPECT_NE(errorOf(parse({"table1", "--out", "r", "--profile", ""})).find("profile"), std::string::npos);
+}
+
+TEST(CommandLine, UnknownProfileIsAClearErrorNamingTheKnownOnes) {
+  const InstallPaths project{PASSGRAD_SOURCE_DIR "/build/bin", PASSGRAD_SOURCE_DIR};
+  std::ostringstream out, log;
+  const Command c = parseCommandLine({"play", "--out", "/tmp/never-used", "--profile", "uva2004", "--server", "/bin/true",
+                                      "--player", "/bin/true"},
+                                     project);
+  EXPECT_EQ(runCommand(c, out, log), 1);
+  EXPECT_NE(log.str().find("uva2004.conf"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("passgrad, uva2003"), std::string::npos) << log.str();
 }
 
 TEST(CommandLine, UsageErrorExitsWithTwoAndAUsageLine) {

@@ -65,6 +65,7 @@ void runVariant(const AblationConfig& config, const AblationVariant& v, PortAllo
 }  // namespace
 
 std::vector<fs::path> runAblation(const AblationConfig& config, PortAllocator& ports, std::ostream& log) {
+  fs::create_directories(config.out);
   const auto variants = variantsOf(config);
   std::ostringstream settings;
   settings << "profile " << config.profile_name << "\nagainst " << config.other_name << "\ngames_learn "

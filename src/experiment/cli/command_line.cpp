@@ -94,7 +94,7 @@ GameSettings toSettings(const GameOptionValues& v, const InstallPaths& install) 
   s.gzip_game_logs = !v.no_gzip;
   s.attempts = v.attempts;
   try {
-    s.profile = resolveProfile(v.profile, s.working_dir);
+    s.profile = profilePath(v.profile, s.working_dir);
   } catch (const std::runtime_error& e) {
     throw ParseFailure{e.what()};
   }
@@ -314,7 +314,7 @@ Command parseAblation(const std::vector<std::string>& args, const InstallPaths& 
   c.game = toSettings(game, install);
   c.profile_name = fs::path(game.profile).stem().string();
   try {
-    c.other_profile = resolveProfile(against, c.game.working_dir);
+    c.other_profile = profilePath(against, c.game.working_dir);
   } catch (const std::runtime_error& e) {
     throw ParseFailure{e.what()};
   }

@@ -10,6 +10,7 @@
 #include "experiment/ablation/ablation_run.h"
 #include "experiment/report/run_report.h"
 #include "experiment/results/merge.h"
+#include "experiment/series/profile_file.h"
 #include "experiment/results/results_file.h"
 #include "experiment/run/interrupt.h"
 #include "experiment/series/evaluation_series.h"
@@ -47,6 +48,7 @@ void requireProgram(const fs::path& program, const char* what) {
 void requirePrograms(const GameSettings& game) {
   requireProgram(game.server, "server");
   requireProgram(game.player, "player");
+  if (!game.profile.empty()) requireProfile(game.profile);
 }
 
 PortAllocator makePorts() { return PortAllocator(defaultFirstPort(), 60000); }
@@ -170,6 +172,7 @@ int table1(const Table1Command& c, std::ostream& log) {
 
 int ablation(const AblationCommand& c, std::ostream& log) {
   requirePrograms(c.game);
+  requireProfile(c.other_profile);
   const RunFolderLock lock(c.out);
   AblationConfig config;
   config.out = c.out;

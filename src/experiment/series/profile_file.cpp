@@ -11,26 +11,25 @@
 namespace pg::experiment {
 namespace fs = std::filesystem;
 
-fs::path resolveProfile(const std::string& name_or_file, const fs::path& root) {
+fs::path profilePath(const std::string& name_or_file, const fs::path& root) {
   if (name_or_file.empty()) throw std::runtime_error("--profile must not be empty");
   const bool is_file = name_or_file.find('/') != std::string::npos || fs::path(name_or_file).extension() == ".conf";
+  if (is_file) return fs::absolute(name_or_file).lexically_normal();
+  return root / "conf" / "profiles" / (name_or_file + ".conf");
+}
+
+void requireProfile(const fs::path& profile) {
   std::error_code error;
-  if (is_file) {
-    const fs::path file = fs::absolute(name_or_file).lexically_normal();
-    if (!fs::is_regular_file(file, error)) throw std::runtime_error("profile file " + file.string() + " not found");
-    return file;
-  }
-  const fs::path folder = root / "conf" / "profiles";
-  const fs::path file = folder / (name_or_file + ".conf");
-  if (fs::is_regular_file(file, error)) return file;
+  if (fs::is_regular_file(profile, error)) return;
+  const fs::path folder = profile.parent_path();
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(folder, error))
     if (entry.path().extension() == ".conf") names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
   std::string known;
   for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw std::runtime_error("unknown profile '" + name_or_file + "' (profiles in " + folder.string() + ": " +
-                           (known.empty() ? "none" : known) + ")");
+  throw std::runtime_error("unknown profile: no file " + profile.string() + " (profiles in " + folder.string() +
+                           ": " + (known.empty() ? "none" : known) + ")");
 }
 
 std::string profileFingerprint(const fs::path& profile) {

@@ -9,9 +9,12 @@ namespace pg::experiment {
 
 inline constexpr const char* kDefaultProfile = "uva2003";
 
-// A name is looked up as ROOT/conf/profiles/NAME.conf; a value with a '/' or ending in .conf is a
-// file (relative to the current folder). Throws std::runtime_error naming the known profiles.
-std::filesystem::path resolveProfile(const std::string& name_or_file, const std::filesystem::path& root);
+// A name stands for ROOT/conf/profiles/NAME.conf; a value with a '/' or ending in .conf is a file
+// (relative to the current folder). Throws std::runtime_error for an empty value only.
+std::filesystem::path profilePath(const std::string& name_or_file, const std::filesystem::path& root);
+
+// Throws std::runtime_error, naming the profiles beside it, when `profile` is not a readable file.
+void requireProfile(const std::filesystem::path& profile);
 
 // "PATH fnv1a64:HEX" of the file's content, for the settings files of a series.
 std::string profileFingerprint(const std::filesystem::path& profile);
