@@ -4,6 +4,7 @@ add_library(learning
   heuristics.cpp
   boltzmann_policy.cpp
   possession_tracker.cpp
+  reward_baseline.cpp
   reinforce_learner.cpp
   weights_store.cpp
   episode_log.cpp

@@ -43,6 +43,20 @@ PolicyMode parsePolicyMode(std::string_view text) {
   throw LearningOptionsError("policy must be learn, greedy or random, got '" + std::string(text) + "'");
 }
 
+std::string_view toString(RewardBaseline baseline) {
+  switch (baseline) {
+    case RewardBaseline::None: return "none";
+    case RewardBaseline::RunningMean: return "running_mean";
+  }
+  return "none";
+}
+
+RewardBaseline parseRewardBaseline(std::string_view text) {
+  for (RewardBaseline b : {RewardBaseline::None, RewardBaseline::RunningMean})
+    if (toString(b) == text) return b;
+  throw LearningOptionsError("reward_baseline must be none or running_mean, got '" + std::string(text) + "'");
+}
+
 void applyLearningOption(LearningOptions& options, std::string_view name, std::string_view value) {
   if (name == "policy") {
     options.policy = parsePolicyMode(value);
@@ -55,6 +69,8 @@ void applyLearningOption(LearningOptions& options, std::string_view name, std::s
     options.greedy_temperature = positiveNumber(name, value, false);
   } else if (name == "learning_rate") {
     options.learning_rate = positiveNumber(name, value, true);
+  } else if (name == "reward_baseline") {
+    options.reward_baseline = parseRewardBaseline(value);
   } else if (name == "episode_log") {
     options.episode_log = std::string(value);
   } else if (name == "decision_log") {

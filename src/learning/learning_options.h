@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "learning/reward_baseline.h"
+
 namespace pg::learning {
 
 // learn: sample with T = temperature and update w; greedy: loaded w, T = greedy_temperature, no
@@ -18,12 +20,17 @@ enum class PolicyMode { Learn, Greedy, Random };
 std::string_view toString(PolicyMode mode);
 PolicyMode parsePolicyMode(std::string_view text);  // throws LearningOptionsError
 
+// none: r as in the paper's eq. 6; running_mean: r - b (reward_baseline.h).
+std::string_view toString(RewardBaseline baseline);
+RewardBaseline parseRewardBaseline(std::string_view text);  // throws LearningOptionsError
+
 struct LearningOptions {
   PolicyMode policy = PolicyMode::Learn;
   std::filesystem::path weights_dir = "weights";
   double temperature = 10.0;          // T while learning
   double greedy_temperature = 0.01;   // T of the greedy (evaluation) policy
   double learning_rate = 0.1;         // epsilon
+  RewardBaseline reward_baseline = RewardBaseline::None;  // the paper's rule
   // Episode CSV; "{unum}" is replaced by the midfielder's number; "none": no log; empty: in learn
   // mode <weights_dir>/midfielder_{unum}_episodes.csv, in greedy and random mode no log.
   std::string episode_log;
@@ -38,8 +45,9 @@ class LearningOptionsError : public std::runtime_error {
 };
 
 // Sets one option by its conf name (policy, weights_dir, temperature, greedy_temperature,
-// learning_rate, episode_log, save_every_episodes, decision_log); throws LearningOptionsError for an unknown name
-// or a bad value (T <= 0, eps < 0, non-numbers).
+// learning_rate, reward_baseline, episode_log, save_every_episodes, decision_log); throws
+// LearningOptionsError for an unknown name or a bad value (T <= 0, eps < 0, non-numbers, a
+// reward_baseline other than none or running_mean).
 void applyLearningOption(LearningOptions& options, std::string_view name, std::string_view value);
 
 // Parses conf text on top of `base`; `source` names the text in errors ("learning.conf:7: ...").

@@ -16,7 +16,7 @@ void validate(const LearningOptions& o) {
 // Greedy evaluates learned weights, so a missing file is an error there rather than a silent
 // random-pass team. Random never touches the weights file (w is fixed at 0).
 WeightsRecord initialRecord(const LearningOptions& options, int unum) {
-  WeightsRecord fresh{unum, Weights{}, 0, 0};
+  WeightsRecord fresh{unum, Weights{}, 0, 0, {}};
   if (options.policy == PolicyMode::Random) return fresh;
   const auto path = weightsPath(options.weights_dir, unum);
   auto loaded = loadWeights(path, unum);
@@ -32,7 +32,8 @@ PassLearningAgent::PassLearningAgent(const LearningOptions& options, int self_un
     : options_((validate(options), options)),
       self_unum_(self_unum),
       record_(initialRecord(options, self_unum)),
-      learner_(record_.weights, options.learning_rate) {
+      learner_(record_.weights, options.learning_rate, options.reward_baseline,
+               RecentRewards(record_.recent_rewards)) {
   if (const auto log_path = episodeLogPath(options_, self_unum_); !log_path.empty())
     log_ = std::make_unique<EpisodeLog>(log_path);
   if (const auto path = decisionLogPath(options_, self_unum_); !path.empty())
@@ -109,11 +110,13 @@ std::optional<EpisodeReport> PassLearningAgent::endGame(int cycle) {
 std::optional<EpisodeReport> PassLearningAgent::finish(const Episode& episode) {
   const bool learn = options_.policy == PolicyMode::Learn;
   const EpisodeUpdateResult result = learner_.finishEpisode(episode.begin, episode.end, learn);
-  EpisodeReport report{episode, result.decisions, result.applied, result.reward, learner_.weights()};
+  EpisodeReport report{episode, result.decisions, result.applied, result.reward, result.baseline,
+                       learner_.weights()};
   if (episode.length() <= 0) return report;  // not learned from, not logged (r undefined)
   if (log_) log_->append(episode.begin, episode.end, result.reward, result.decisions, learner_.weights());
   if (result.applied) {
     record_.weights = learner_.weights();
+    record_.recent_rewards = learner_.recentRewards().oldestFirst();
     ++record_.episodes_learned;
     ++episodes_since_save_;
     if (options_.save_every_episodes > 0 && episodes_since_save_ >= options_.save_every_episodes) save();
@@ -124,6 +127,7 @@ std::optional<EpisodeReport> PassLearningAgent::finish(const Episode& episode) {
 void PassLearningAgent::save() {
   if (options_.policy != PolicyMode::Learn) return;
   record_.weights = learner_.weights();
+  record_.recent_rewards = learner_.recentRewards().oldestFirst();
   saveWeights(weightsPath(options_.weights_dir, self_unum_), record_);
   episodes_since_save_ = 0;
 }

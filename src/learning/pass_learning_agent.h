@@ -33,6 +33,7 @@ struct EpisodeReport {
   std::size_t decisions = 0;  // this midfielder's decisions inside the episode
   bool learned = false;       // an update was applied (learn mode, decisions > 0, L > 0)
   double reward = 0.0;        // -1/L (0 when L <= 0)
+  double baseline = 0.0;      // the b of the update (reward_baseline = running_mean), else 0
   Weights weights_after{};
 };
 

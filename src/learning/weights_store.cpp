@@ -1,6 +1,7 @@
 #include "learning/weights_store.h"
 
 #include "learning/number_text.h"
+#include "learning/reward_baseline.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -74,6 +75,9 @@ std::string formatWeights(const WeightsRecord& record) {
   out << "\n";
   out << "games_learned " << record.games_learned << "\n";
   out << "episodes_learned " << record.episodes_learned << "\n";
+  out << "recent_rewards";
+  for (double r : record.recent_rewards) out << ' ' << shortestText(r);
+  out << "\n";
   out << "end\n";
   return out.str();
 }
@@ -81,7 +85,7 @@ std::string formatWeights(const WeightsRecord& record) {
 WeightsRecord parseWeights(std::string_view text, std::string_view source) {
   WeightsRecord record;
   bool have_header = false, have_unum = false, have_weights = false, have_games = false, have_episodes = false;
-  bool have_end = false;
+  bool have_recent = false, have_end = false;
   int line_no = 0;
   std::istringstream in{std::string(text)};
   for (std::string line; std::getline(in, line);) {
@@ -118,6 +122,17 @@ WeightsRecord parseWeights(std::string_view text, std::string_view source) {
       long& value = games ? record.games_learned : record.episodes_learned;
       if (w.size() != 2 || !parseNumber(w[1], value) || value < 0)
         fail(source, line_no, "expected '" + key + " <non-negative integer>'");
+    } else if (key == "recent_rewards") {
+      once(have_recent);
+      if (w.size() - 1 > kRewardWindowSize)
+        fail(source, line_no, "at most " + std::to_string(kRewardWindowSize) + " recent rewards, got " +
+                                  std::to_string(w.size() - 1));
+      for (std::size_t i = 1; i < w.size(); ++i) {
+        double r = 0.0;
+        if (!parseNumber(w[i], r) || !std::isfinite(r))
+          fail(source, line_no, "recent reward " + std::to_string(i) + " is not a finite number: '" + w[i] + "'");
+        record.recent_rewards.push_back(r);
+      }
     } else if (key == "end") {
       if (w.size() != 1) fail(source, line_no, "expected 'end' alone");
       have_end = true;

@@ -7,14 +7,20 @@
 //   weights <w1> <w2> <w3> <w4> <w5>
 //   games_learned <n>
 //   episodes_learned <n>
+//   recent_rewards <r1> ... <rn>
 //   end
-// The closing "end" makes a file cut short detectable even when the cut falls after a digit. Lines starting with '#' and blank lines are ignored; every key exactly once.
+// The closing "end" makes a file cut short detectable even when the cut falls after a digit. Lines
+// starting with '#' and blank lines are ignored; every key exactly once, except recent_rewards: at most
+// once, absent in files written before the reward baseline existed (they load with an empty window).
+// recent_rewards holds the rewards of the last n <= kRewardWindowSize learned episodes, oldest first
+// (the running_mean baseline's window, reward_baseline.h); it is always written, with n = 0 too.
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "learning/boltzmann_policy.h"
 
@@ -27,6 +33,7 @@ struct WeightsRecord {
   Weights weights{};
   long games_learned = 0;
   long episodes_learned = 0;
+  std::vector<double> recent_rewards;  // oldest first, at most kRewardWindowSize
   bool operator==(const WeightsRecord&) const = default;
 };
 

@@ -3,6 +3,7 @@ passgrad_add_test(learning_tests
     heuristics_test.cpp
     boltzmann_policy_test.cpp
     reinforce_learner_test.cpp
+    reward_baseline_test.cpp
     possession_tracker_test.cpp
     weights_store_test.cpp
     episode_log_test.cpp

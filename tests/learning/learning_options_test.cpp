@@ -21,6 +21,7 @@ TEST(LearningOptions, DefaultsAreTheMethodsSettings) {
   EXPECT_EQ(o.temperature, 10.0);
   EXPECT_EQ(o.learning_rate, 0.1);
   EXPECT_EQ(o.greedy_temperature, 0.01);
+  EXPECT_EQ(o.reward_baseline, RewardBaseline::None);  // the paper's eq. 6
 }
 
 TEST(LearningOptions, ShippedConfHoldsTheSameDefaults) {
@@ -32,6 +33,28 @@ TEST(LearningOptions, ShippedConfHoldsTheSameDefaults) {
   EXPECT_EQ(o.weights_dir, "weights");
   EXPECT_EQ(o.episode_log, "");
   EXPECT_EQ(o.save_every_episodes, 50u);
+  EXPECT_EQ(o.reward_baseline, RewardBaseline::None);
+}
+
+TEST(LearningOptions, RewardBaselineIsNoneOrRunningMean) {
+  EXPECT_EQ(parseLearningConf("reward_baseline = running_mean\n", "x").reward_baseline, RewardBaseline::RunningMean);
+  EXPECT_EQ(parseLearningConf("reward_baseline = none  # eq. 6\n", "x").reward_baseline, RewardBaseline::None);
+  LearningOptions o;
+  applyLearningOption(o, "reward_baseline", "running_mean");  // what --reward-baseline calls
+  EXPECT_EQ(o.reward_baseline, RewardBaseline::RunningMean);
+  applyLearningOption(o, "reward_baseline", "none");
+  EXPECT_EQ(o.reward_baseline, RewardBaseline::None);
+  EXPECT_EQ(toString(RewardBaseline::RunningMean), "running_mean");
+  EXPECT_EQ(parseRewardBaseline("none"), RewardBaseline::None);
+  const std::string allowed = "reward_baseline must be none or running_mean";
+  EXPECT_NE(errorOf("\nreward_baseline = mean\n").find("learning.conf:2: " + allowed + ", got 'mean'"),
+            std::string::npos)
+      << errorOf("\nreward_baseline = mean\n");
+  for (const char* bad : {"", "None", "running-mean", "running_mean x", "0"})
+    EXPECT_NE(errorOf(std::string("reward_baseline = ") + bad + "\n").find(allowed), std::string::npos) << bad;
+  o.reward_baseline = RewardBaseline::RunningMean;
+  EXPECT_THROW(applyLearningOption(o, "reward_baseline", "yes"), LearningOptionsError);
+  EXPECT_EQ(o.reward_baseline, RewardBaseline::RunningMean);  // a rejected value changes nothing
 }
 
 TEST(LearningOptions, ParsesNameValueLinesWithComments) {

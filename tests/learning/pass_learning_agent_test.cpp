@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <numeric>
 #include <sstream>
 #include <vector>
 
@@ -165,6 +166,60 @@ TEST(PassLearningAgent, LearnModeAppliesTheUpdateAndSavesAtGameEnd) {
   EXPECT_EQ(EpisodeLog::parseRow(second).weights, again->weights);
 }
 
+// running_mean through the agent: b is the mean of the earlier learned episodes' rewards, the window
+// is saved at game end and the next game's first update uses it; a greedy agent never changes it.
+TEST(PassLearningAgent, TheRunningMeanBaselineCarriesOverToTheNextGame) {
+  TempDir dir;
+  LearningOptions options = optionsIn(dir, PolicyMode::Learn);
+  options.reward_baseline = RewardBaseline::RunningMean;
+  options.episode_log = "none";
+  std::mt19937_64 rng(21);
+  // One episode of ours from `c`: a decision at c + 9, the opponent keeps the ball from c + kept.
+  auto episode = [&](PassLearningAgent& agent, int c, int kept) {
+    feed(agent, c, c + 8, NearestToBall::Us);
+    agent.choosePass(sampleView(c + 9), rng);
+    feed(agent, c + 9, c + kept - 1, NearestToBall::Us);
+    return feed(agent, c + kept, c + kept + 9, NearestToBall::Them);
+  };
+  std::vector<double> rewards;
+  {
+    PassLearningAgent agent(options, 8);
+    int c = 1;
+    for (const int kept : {20, 40, 25}) {
+      const auto report = episode(agent, c, kept);
+      ASSERT_TRUE(report && report->learned);
+      EXPECT_DOUBLE_EQ(report->reward, -1.0 / kept);
+      const double b = rewards.empty() ? 0.0
+                                       : std::accumulate(rewards.begin(), rewards.end(), 0.0) /
+                                             static_cast<double>(rewards.size());
+      EXPECT_DOUBLE_EQ(report->baseline, b);
+      rewards.push_back(report->reward);
+      c += kept + 20;
+    }
+    agent.endGame(1000);
+  }
+  const auto saved = loadWeights(weightsPath(options.weights_dir, 8), 8);
+  ASSERT_TRUE(saved);
+  EXPECT_EQ(saved->recent_rewards, rewards);
+
+  PassLearningAgent next(options, 8);
+  const auto report = episode(next, 1, 30);
+  ASSERT_TRUE(report && report->learned);
+  EXPECT_DOUBLE_EQ(report->baseline, (rewards[0] + rewards[1] + rewards[2]) / 3.0);
+  next.endGame(500);
+  rewards.push_back(-1.0 / 30);
+  EXPECT_EQ(loadWeights(weightsPath(options.weights_dir, 8), 8)->recent_rewards, rewards);
+
+  options.policy = PolicyMode::Greedy;
+  PassLearningAgent greedy(options, 8);
+  const auto played = episode(greedy, 1, 30);
+  ASSERT_TRUE(played);
+  EXPECT_FALSE(played->learned);
+  EXPECT_EQ(played->baseline, 0.0);
+  greedy.endGame(500);
+  EXPECT_EQ(loadWeights(weightsPath(options.weights_dir, 8), 8)->recent_rewards, rewards);
+}
+
 TEST(PassLearningAgent, DecisionsInARunThatNeverKeptTheBallAreNotRewarded) {
   TempDir dir;
   PassLearningAgent agent(optionsIn(dir, PolicyMode::Learn), 8);
@@ -208,7 +263,7 @@ TEST(PassLearningAgent, GreedyUsesLoadedWeightsAndNeverChangesThem) {
   TempDir dir;
   const LearningOptions options = optionsIn(dir, PolicyMode::Greedy);
   EXPECT_THROW(PassLearningAgent(options, 8), WeightsFileError);  // nothing learned to evaluate
-  const WeightsRecord learned{8, {0, 0, 0, 10, 0}, 50, 900};       // U4: nearest to the goal wins
+  const WeightsRecord learned{8, {0, 0, 0, 10, 0}, 50, 900, {}};  // U4: nearest to the goal wins
   saveWeights(weightsPath(options.weights_dir, 8), learned);
   PassLearningAgent agent(options, 8);
   EXPECT_EQ(agent.temperature(), 0.01);

@@ -5,10 +5,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
 #include <random>
 #include <sstream>
 
+#include "learning/reward_baseline.h"
 #include "temp_dir.h"
 
 namespace pg::learning {
@@ -34,17 +36,45 @@ std::string errorOf(const std::string& text) {
   return "";
 }
 
-const WeightsRecord kOld{8, {0.25, -1.5, 3.125, 0.0, 7.0}, 3, 400};
-const WeightsRecord kNew{8, {1.0, 2.0, 3.0, 4.0, 5.0}, 4, 520};
+const WeightsRecord kOld{8, {0.25, -1.5, 3.125, 0.0, 7.0}, 3, 400, {-0.05, -1.0 / 3.0, -0.0125}};
+const WeightsRecord kNew{8, {1.0, 2.0, 3.0, 4.0, 5.0}, 4, 520, {}};
 
 TEST(WeightsStore, FormatAndParseRoundTripExactly) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> w(-1e3, 1e3);
   for (int i = 0; i < 100; ++i) {
-    const WeightsRecord r{6 + i % 4, {w(rng), w(rng), w(rng), 1e-300 * w(rng), w(rng)}, i, 1000L * i};
+    WeightsRecord r{6 + i % 4, {w(rng), w(rng), w(rng), 1e-300 * w(rng), w(rng)}, i, 1000L * i, {}};
+    for (int k = 0; k < i % 51; ++k) r.recent_rewards.push_back(-1.0 / (1.0 + std::abs(w(rng))));
     EXPECT_EQ(parseWeights(formatWeights(r), "x"), r);
   }
   EXPECT_TRUE(formatWeights(kOld).starts_with("passgrad-weights 1\n"));
+}
+
+// The running_mean baseline's window (reward_baseline.h) travels in the file: empty, partly filled and
+// full windows read back exactly and in order.
+TEST(WeightsStore, TheRecentRewardsWindowSurvivesASaveAndLoad) {
+  TempDir dir;
+  const auto path = weightsPath(dir.path(), 8);
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> length(6, 300);
+  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{17}, kRewardWindowSize}) {
+    WeightsRecord r = kNew;
+    for (std::size_t i = 0; i < n; ++i) r.recent_rewards.push_back(-1.0 / length(rng));
+    saveWeights(path, r);
+    EXPECT_EQ(loadWeights(path, 8), r) << n;
+    EXPECT_NE(readAll(path).find("\nrecent_rewards"), std::string::npos);
+  }
+}
+
+// Files written before the baseline existed have no recent_rewards line: they load, with an empty
+// window, and keep loading when saved again in the new format.
+TEST(WeightsStore, AFileWithoutRecentRewardsLoadsWithAnEmptyWindow) {
+  const std::string old_format =
+      "passgrad-weights 1\n# w1..w5\nunum 8\nweights 0.5 -0.25 0 1e-05 2\ngames_learned 5\nepisodes_learned 9\nend\n";
+  const WeightsRecord r = parseWeights(old_format, "old.weights");
+  EXPECT_EQ(r, (WeightsRecord{8, {0.5, -0.25, 0, 1e-05, 2}, 5, 9, {}}));
+  EXPECT_TRUE(r.recent_rewards.empty());
+  EXPECT_EQ(parseWeights(formatWeights(r), "new"), r);
 }
 
 TEST(WeightsStore, SavedFileLoadsAndAMissingFileIsNotAnError) {
@@ -80,6 +110,16 @@ TEST(WeightsStore, MalformedFilesGiveErrorsNamingTheLine) {
   EXPECT_NE(errorOf("passgrad-weights 1\nunum 8\nweights 1 2 3 4 5\ngames_learned -1\nepisodes_learned 0\n")
                 .find("games_learned"),
             std::string::npos);
+  const std::string head = "passgrad-weights 1\nunum 8\nweights 1 2 3 4 5\ngames_learned 1\nepisodes_learned 0\n";
+  std::string too_many = head + "recent_rewards";
+  for (std::size_t i = 0; i <= kRewardWindowSize; ++i) too_many += " -0.1";
+  EXPECT_NE(errorOf(too_many + "\nend\n").find("mf.weights:6: at most 50 recent rewards, got 51"), std::string::npos)
+      << errorOf(too_many + "\nend\n");
+  EXPECT_NE(errorOf(head + "recent_rewards -0.1 x\nend\n").find("mf.weights:6: recent reward 2"), std::string::npos);
+  EXPECT_NE(errorOf(head + "recent_rewards inf\nend\n").find("recent reward 1"), std::string::npos);
+  EXPECT_NE(errorOf(head + "recent_rewards -0.1\nrecent_rewards -0.2\nend\n").find("mf.weights:7: duplicate"),
+            std::string::npos);
+  EXPECT_EQ(errorOf(head + "recent_rewards\nend\n"), "");
   // A file cut anywhere (short of the final newline) is never taken for a valid one.
   for (std::size_t cut = 0; cut + 1 < good.size(); ++cut)
     EXPECT_THROW(parseWeights(good.substr(0, cut), "cut"), WeightsFileError) << cut;
