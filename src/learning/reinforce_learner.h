@@ -35,7 +35,6 @@ class ReinforceLearner {
 
   const Weights& weights() const { return weights_; }
   double learningRate() const { return learning_rate_; }
-  RewardBaseline baselineMode() const { return baseline_; }
   const RecentRewards& recentRewards() const { return recent_; }
   std::size_t pendingDecisions() const { return pending_.size(); }
 
