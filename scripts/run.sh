@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: set-up and build (scripts/setup.sh), then the paper's experiments with the defaults:
-# 50 learning games, 30 evaluation games for each N in 0, 5, 10, 30, 50, then Table 1, Fig. 2, Fig. 3.
+# base team uva2003 (conf/profiles/), 50 learning games, 30 evaluation games for each N in 0, 5, 10,
+# 30, 50, then Table 1, Fig. 2, Fig. 3. `--profile passgrad` plays them with our first base team.
 # It can be stopped (Ctrl-C) and started again: it continues after the last finished game.
 # Usage: scripts/run.sh [--quick] [--jobs J] [--out DIR] [more `experiment table1` options...]
 #   --quick   a few-minute demo: 3 learning games, 2 evaluation games per N in 0,1,3, 60 s halves
