@@ -12,6 +12,7 @@
 #include "experiment/series/evaluation_series.h"
 #include "experiment/stats/win_statistics.h"
 #include "experiment/util/files.h"
+#include "experiment/util/number_text.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
@@ -42,15 +43,6 @@ VariantResult resultOf(const fs::path& out, const AblationVariant& v, int checkp
   return r;
 }
 
-std::string fixed(double v, int digits) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
-
-std::string percent(long part, long whole) {
-  return whole > 0 ? fixed(100.0 * static_cast<double>(part) / static_cast<double>(whole), 0) + " %" : "-";
-}
 
 double meanOf(const RewardGroup& g) { return g.length_sum / static_cast<double>(g.count); }
 
@@ -102,7 +94,7 @@ std::vector<fs::path> writeAblationReport(const fs::path& out, const std::vector
     const ChoiceRewards c = r.choices.value_or(ChoiceRewards{});
     md << "| " << v.id << " | " << cell(r.n0, false) << " | " << cell(r.n0, true) << " | " << cell(r.n, false)
        << " | " << cell(r.n, true) << " | " << winRate(r.n) << " | " << (p ? fixed(*p, 3) : std::string("-"))
-       << " | " << percent(b.forward_passes, b.passes) << " | " << percent(b.goalkeeper_passes, b.passes) << " | "
+       << " | " << percentOf(b.forward_passes, b.passes) << " | " << percentOf(b.goalkeeper_passes, b.passes) << " | "
        << meanLength(c.dribbles) << " | " << meanLength(c.forward_passes) << " | " << meanLength(c.backward_passes)
        << " | " << meanLength(c.goalkeeper_passes) << " |\n";
     const Interval i = wilsonInterval(r.n.wins, r.n.games);

@@ -9,6 +9,8 @@
 #include "experiment/logs/decision_log.h"
 #include "experiment/logs/episode_log.h"
 
+#include "experiment/util/number_text.h"
+
 namespace pg::experiment {
 namespace fs = std::filesystem;
 namespace {
@@ -68,12 +70,6 @@ std::map<std::string, fs::path> learningGames(const fs::path& run) {
   for (const auto& entry : fs::directory_iterator(run / "games", error))
     if (entry.path().filename().string().rfind("learn_", 0) == 0) games[entry.path().filename().string()] = entry.path();
   return games;
-}
-
-std::string fixed(double value, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include "experiment/report/figures.h"
 #include "experiment/util/files.h"
 
+#include "experiment/util/number_text.h"
+
 namespace pg::experiment {
 namespace fs = std::filesystem;
 namespace {
@@ -28,15 +30,6 @@ void add(PolicyBehaviour& b, const DecisionRow& d) {
   b.length_sum += pass.norm();
 }
 
-std::string fixed(double value, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
-
-std::string share(long part, long whole) {
-  return whole > 0 ? fixed(100.0 * static_cast<double>(part) / static_cast<double>(whole), 0) + " %" : "-";
-}
 std::string mean(double sum, long count) { return count > 0 ? fixed(sum / static_cast<double>(count), 1) : "-"; }
 
 }  // namespace
@@ -127,8 +120,8 @@ std::string policyBehaviourMarkdown(const std::map<int, PolicyBehaviour>& by_n) 
       md << "no decision logs | - | - | - | - | - | - |\n";
       continue;
     }
-    md << mean(static_cast<double>(b.decisions), b.games) << " | " << share(b.dribbles, b.decisions) << " | "
-       << share(b.forward_passes, b.passes) << " | " << share(b.goalkeeper_passes, b.passes) << " | "
+    md << mean(static_cast<double>(b.decisions), b.games) << " | " << percentOf(b.dribbles, b.decisions) << " | "
+       << percentOf(b.forward_passes, b.passes) << " | " << percentOf(b.goalkeeper_passes, b.passes) << " | "
        << mean(b.advance_sum, b.passes) << " | " << mean(b.length_sum, b.passes) << " | "
        << fixed(b.probability_sum / static_cast<double>(b.decisions), 2) << " |\n";
   }

@@ -3,14 +3,10 @@
 #include <cstdio>
 #include <sstream>
 
+#include "experiment/util/number_text.h"
+
 namespace pg::experiment {
 namespace {
-
-std::string fixed(double value, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
 
 std::string pValueText(const std::optional<double>& p) {
   if (!p) return "-";
