@@ -1,0 +1,343 @@
+// Reads an rcssserver game log (.rcg) in the text formats 4, 5 and 6 ("ULG4".."ULG6") line by
+// line into a GameModel. Text arrives in chunks (as it comes out of the decompressor), so a page
+// can show progress. The first bad line stops the reading: what came before it is kept, and
+// `stopped` says where and why, so a damaged log still shows everything up to the damage.
+
+import { GameModel, P, PLAYER_SLOTS, slotOf } from './model.js';
+
+export const SUPPORTED_VERSIONS = [4, 5, 6];
+
+export class RcgFormatError extends Error {}
+
+// What the first bytes say: {version} for a text log we read, or an RcgFormatError with a message
+// for a person (binary logs, other versions, files that are no game log at all).
+export function checkHeader(firstLine) {
+  if (firstLine.startsWith('ULG')) {
+    const code = firstLine.charCodeAt(3);
+    if (code >= 1 && code <= 5) {
+      return new RcgFormatError(
+        `this is a binary .rcg (version ${code}); the viewer reads the text versions 4 to 6 (ULG4-ULG6)`);
+    }
+    const match = /^ULG(\d+)\s*$/.exec(firstLine);
+    if (match) {
+      const version = Number(match[1]);
+      if (SUPPORTED_VERSIONS.includes(version)) return { version };
+      return new RcgFormatError(`this .rcg is version ${version}; the viewer reads versions 4 to 6`);
+    }
+  }
+  const shown = firstLine.slice(0, 40).replace(/[^\x20-\x7e]/g, '?');
+  return new RcgFormatError(
+    `not an rcssserver game log: it should start with ULG4, ULG5 or ULG6, but starts with "${shown}"`);
+}
+
+// A cursor over one show line. Numbers are read by hand (no substrings) because a full game has
+// some 20 MB of show records.
+class ShowScanner {
+  constructor(text) {
+    this.s = text;
+    this.i = 0;
+  }
+
+  fail(what) {
+    throw new RcgFormatError(`${what} at column ${this.i + 1}`);
+  }
+
+  skipSpace() {
+    const s = this.s;
+    while (this.i < s.length && s.charCodeAt(this.i) <= 32) this.i++;
+  }
+
+  peek() {
+    this.skipSpace();
+    return this.s.charCodeAt(this.i);
+  }
+
+  expect(ch) {
+    if (this.peek() !== ch.charCodeAt(0)) this.fail(`expected '${ch}'`);
+    this.i++;
+  }
+
+  word() {
+    this.skipSpace();
+    const start = this.i;
+    const s = this.s;
+    while (this.i < s.length) {
+      const c = s.charCodeAt(this.i);
+      if (c <= 32 || c === 40 || c === 41) break;
+      this.i++;
+    }
+    if (this.i === start) this.fail('expected a word');
+    return s.slice(start, this.i);
+  }
+
+  atNumber() {
+    const c = this.peek();
+    return (c >= 48 && c <= 57) || c === 45 || c === 43 || c === 46;
+  }
+
+  number() {
+    this.skipSpace();
+    const s = this.s;
+    let i = this.i;
+    let sign = 1;
+    if (s.charCodeAt(i) === 45) {
+      sign = -1;
+      i++;
+    } else if (s.charCodeAt(i) === 43) i++;
+    let value = 0;
+    let digits = 0;
+    let c = s.charCodeAt(i);
+    while (c >= 48 && c <= 57) {
+      value = value * 10 + (c - 48);
+      digits++;
+      c = s.charCodeAt(++i);
+    }
+    if (c === 46) {
+      let scale = 0.1;
+      c = s.charCodeAt(++i);
+      while (c >= 48 && c <= 57) {
+        value += (c - 48) * scale;
+        scale *= 0.1;
+        digits++;
+        c = s.charCodeAt(++i);
+      }
+    }
+    if (digits === 0) this.fail('expected a number');
+    if (c === 101 || c === 69) {
+      // exponent: rare, so let the library do it
+      let j = i + 1;
+      if (s.charCodeAt(j) === 45 || s.charCodeAt(j) === 43) j++;
+      while (s.charCodeAt(j) >= 48 && s.charCodeAt(j) <= 57) j++;
+      value = Number(s.slice(this.i, j));
+      if (!Number.isFinite(value)) this.fail('expected a number');
+      this.i = j;
+      return value;
+    }
+    if (!(c <= 32 || c === 40 || c === 41 || Number.isNaN(c))) this.fail('expected a number');
+    this.i = i;
+    return sign * value;
+  }
+
+  // Skips a list whose '(' was already read, up to and including its ')'.
+  skipRest() {
+    let depth = 1;
+    const s = this.s;
+    while (this.i < s.length && depth > 0) {
+      const c = s.charCodeAt(this.i++);
+      if (c === 40) depth++;
+      else if (c === 41) depth--;
+    }
+    if (depth > 0) this.fail('unclosed list');
+  }
+}
+
+function readPlayer(sc, model, frame) {
+  // ((l 1) TYPE STATE X Y VX VY BODY NECK [POINT_X POINT_Y] (v h 90) [(fp D DIR)] (s ...) [(f l 1)] (c ...))
+  sc.expect('(');
+  const side = sc.word();
+  if (side !== 'l' && side !== 'r') sc.fail(`player side '${side}'`);
+  const unum = sc.number();
+  if (!(unum >= 1 && unum <= 11 && Number.isInteger(unum))) sc.fail(`player number ${unum}`);
+  sc.expect(')');
+  const slot = slotOf(side, unum);
+  const o = model.playerOffset(frame, slot);
+  const p = model.players;
+  p[o + P.type] = sc.number();
+  const stateText = sc.word();
+  const state = stateText.startsWith('0x') ? parseInt(stateText.slice(2), 16) : Number(stateText);
+  if (!Number.isFinite(state)) sc.fail(`player state '${stateText}'`);
+  model.state[frame * PLAYER_SLOTS + slot] = state;
+  p[o + P.x] = sc.number();
+  p[o + P.y] = sc.number();
+  p[o + P.vx] = sc.number();
+  p[o + P.vy] = sc.number();
+  p[o + P.body] = sc.number();
+  p[o + P.neck] = sc.number();
+  if (sc.atNumber()) {
+    p[o + P.pointX] = sc.number();
+    p[o + P.pointY] = sc.number();
+  } else {
+    p[o + P.pointX] = NaN;
+    p[o + P.pointY] = NaN;
+  }
+  while (sc.peek() === 40) {
+    sc.i++;
+    const tag = sc.word();
+    if (tag === 'v') {
+      p[o + P.viewHigh] = sc.word() === 'h' ? 1 : 0;
+      p[o + P.viewAngle] = sc.number();
+      sc.expect(')');
+    } else if (tag === 's') {
+      p[o + P.stamina] = sc.number();
+      p[o + P.effort] = sc.number();
+      p[o + P.recovery] = sc.number();
+      p[o + P.capacity] = sc.atNumber() ? sc.number() : NaN;
+      sc.expect(')');
+    } else if (tag === 'f') {
+      const focusSide = sc.word();
+      const focusUnum = sc.number();
+      p[o + P.focus] = focusSide === 'l' ? focusUnum : -focusUnum;
+      sc.expect(')');
+    } else {
+      sc.skipRest(); // (fp ...), (c ...) and whatever a later version adds
+    }
+  }
+  sc.expect(')');
+}
+
+function readShow(line, model) {
+  const sc = new ShowScanner(line);
+  sc.expect('(');
+  if (sc.word() !== 'show') sc.fail('expected show');
+  const time = sc.number();
+  const frame = model.addFrame(time);
+  try {
+    sc.expect('(');
+    sc.expect('(');
+    if (sc.word() !== 'b') sc.fail('expected the ball');
+    sc.expect(')');
+    for (let k = 0; k < 4; k++) model.ball[4 * frame + k] = sc.number();
+    sc.expect(')');
+    while (sc.peek() === 40) {
+      sc.i++;
+      readPlayer(sc, model, frame);
+    }
+    sc.expect(')');
+  } catch (error) {
+    model.dropLastFrame(); // a half-read record is not shown
+    throw error;
+  }
+}
+
+// (server_param (name value)(name value)...) and the like, values kept as text.
+export function readParams(line) {
+  const params = {};
+  const re = /\(([A-Za-z_0-9]+) ("[^"]*"|[^()\s]+)\)/g;
+  let m;
+  while ((m = re.exec(line)) !== null) params[m[1]] = m[2].startsWith('"') ? m[2].slice(1, -1) : m[2];
+  return params;
+}
+
+function readLine(line, model) {
+  if (line.startsWith('(show ')) return readShow(line, model);
+  let m;
+  if ((m = /^\(playmode (\d+) ([A-Za-z_0-9]+)\)\s*$/.exec(line))) {
+    model.setPlayMode(Number(m[1]), m[2]);
+  } else if ((m = /^\(team (\d+) (\S+) (\S+) (\d+) (\d+)(?: \d+ \d+ \d+ \d+)?\)\s*$/.exec(line))) {
+    model.setTeams(Number(m[1]), [m[2] === 'null' ? '' : m[2], m[3] === 'null' ? '' : m[3]], [Number(m[4]), Number(m[5])]);
+  } else if ((m = /^\(msg (\d+) (\d+) "(.*)"\)\s*$/.exec(line))) {
+    model.addMessage(Number(m[1]), Number(m[2]), m[3]);
+  } else if (line.startsWith('(server_param ')) {
+    model.serverParam = readParams(line);
+  } else if (line.startsWith('(player_param ')) {
+    model.playerParam = readParams(line);
+  } else if (line.startsWith('(player_type ')) {
+    const t = readParams(line);
+    model.playerTypes[Number(t.id)] = t;
+  } else if (line.startsWith('(')) {
+    // a record of a kind we do not show (e.g. draw commands): skipped on purpose
+  } else if (line.trim() !== '') {
+    throw new RcgFormatError('not an .rcg record');
+  }
+  return undefined;
+}
+
+// About 2.5 kB of text per show record (ours and rcssserver's write 2.3-3.3 kB), plus a margin.
+export function estimateFrames(textBytes) {
+  return Math.ceil(textBytes / 2300) + 64;
+}
+
+export class RcgReader {
+  // expectedFrames: a guess of the record count, so the arrays are allocated once.
+  constructor({ expectedFrames = 1024 } = {}) {
+    this.model = new GameModel(Math.max(16, expectedFrames));
+    this.lineNumber = 0;
+    this.pending = '';
+    this.stopped = null; // {line, time, reason} once a bad line stopped the reading
+    this.headerError = null;
+  }
+
+  get failed() {
+    return this.headerError !== null;
+  }
+
+  push(text) {
+    if (this.stopped || this.headerError) return;
+    let data = this.pending + text;
+    let start = 0;
+    for (;;) {
+      const end = data.indexOf('\n', start);
+      if (end < 0) break;
+      this.handle(data.slice(start, end));
+      start = end + 1;
+      if (this.stopped || this.headerError) return;
+    }
+    this.pending = data.slice(start);
+    // The header comes first: a file that is no game log is refused after its first bytes.
+    if (this.lineNumber === 0 && this.pending.length >= 64) {
+      const header = checkHeader(this.pending);
+      if (header instanceof RcgFormatError) this.headerError = header;
+    }
+  }
+
+  handle(rawLine) {
+    const line = rawLine.endsWith('\r') ? rawLine.slice(0, -1) : rawLine;
+    this.lineNumber++;
+    if (this.lineNumber === 1) {
+      const header = checkHeader(line);
+      if (header instanceof RcgFormatError) this.headerError = header;
+      else this.model.version = header.version;
+      return;
+    }
+    try {
+      readLine(line, this.model);
+    } catch (error) {
+      if (!(error instanceof RcgFormatError)) throw error;
+      this.stop(`line ${this.lineNumber}: ${error.message}`);
+    }
+  }
+
+  stop(reason) {
+    const m = this.model;
+    const time = m.frameCount > 0 ? m.time[m.frameCount - 1] : null;
+    this.stopped = { line: this.lineNumber, time, reason };
+  }
+
+  // The end of the text: a last line without its newline is read too; `endedEarly` (e.g. the
+  // decompressor found the data cut short) is reported when nothing else was wrong.
+  finish(endedEarly = null) {
+    if (!this.stopped && !this.headerError && this.pending.length > 0) {
+      const last = this.pending;
+      this.pending = '';
+      this.handle(last);
+    }
+    if (!this.headerError && this.lineNumber === 0) this.headerError = new RcgFormatError('the file is empty');
+    if (!this.stopped && !this.headerError && endedEarly) this.stop(endedEarly);
+    if (!this.stopped && !this.headerError && this.model.frameCount === 0) this.stop('the log has no show record');
+    return this.result();
+  }
+
+  result() {
+    const m = this.model;
+    let warning = null;
+    if (this.stopped) {
+      const at = this.stopped.time === null ? 'before the first show record' : `after cycle ${this.stopped.time}`;
+      warning = `the log is damaged or cut short: reading stopped at ${this.stopped.reason}; showing ${m.frameCount} records, up to ${at}`;
+    }
+    return {
+      model: this.headerError ? null : m,
+      error: this.headerError ? this.headerError.message : null,
+      warning,
+      stopped: this.stopped,
+    };
+  }
+}
+
+// The whole text at once (tests, the page builder), cut into chunks like a stream would be.
+export function readRcgText(text, endedEarly = null, chunkSize = 1 << 16) {
+  const reader = new RcgReader({ expectedFrames: estimateFrames(text.length) });
+  for (let i = 0; i < text.length && !reader.stopped && !reader.failed; i += chunkSize) {
+    reader.push(text.slice(i, i + chunkSize));
+  }
+  return reader.finish(endedEarly);
+}
