@@ -77,56 +77,66 @@ export function toField(side, x, y) {
   return side === 'r' ? { x: -x, y: -y } : { x, y };
 }
 
+// One midfielder's decisions in field coordinates, each with all its options (or the chosen one
+// alone when the options log is missing).
+function decisionsOf(unum, side, rows, optionText, name, notes) {
+  const optionsByCycle = new Map();
+  if (optionText !== undefined) {
+    for (const o of parseCsv(optionText, OPTION_COLUMNS, `decisions/options/${name}`)) {
+      if (!optionsByCycle.has(o.cycle)) optionsByCycle.set(o.cycle, []);
+      optionsByCycle.get(o.cycle).push(o);
+    }
+  } else if (rows.length > 0) {
+    notes.push(`decisions/options/${name} is missing: only the chosen option of #${unum} is drawn`);
+  }
+  // One passer decides at most once a cycle, but should a cycle repeat, its option rows are taken in order.
+  const used = new Map();
+  return rows.map((row) => {
+    const target = toField(side, row.target_x, row.target_y);
+    const all = optionsByCycle.get(row.cycle) ?? [];
+    const start = used.get(row.cycle) ?? 0;
+    const count = all.length > 0 ? row.options : 0;
+    used.set(row.cycle, start + count);
+    let options = all.slice(start, start + count).map((o) => ({
+      receiver: o.receiver,
+      target: toField(side, o.target_x, o.target_y),
+      probability: o.probability,
+      chosen: o.chosen === 1,
+      u: heuristics(o),
+      dribble: o.receiver === unum && o.option === count - 1,
+    }));
+    if (options.length === 0) {
+      options = [{ receiver: row.receiver, target, probability: row.probability, chosen: true, u: heuristics(row),
+        dribble: row.action === 'dribble' }];
+    }
+    return { cycle: row.cycle, unum, side, action: row.action, receiver: row.receiver,
+      passer: toField(side, row.passer_x, row.passer_y), target, probability: row.probability, options,
+      complete: all.length > 0 };
+  });
+}
+
 // files: {decisions: {name: text}, options: {name: text}, episodes: {name: text}} (names mf_N.csv);
 // sides: optional {unum: 'l'|'r'} for logs whose side cannot be inferred.
 export function buildDecisions(model, files, sides = {}) {
   const decisions = [];
   const episodes = [];
   const notes = [];
+  const logs = [];
   for (const [name, text] of Object.entries(files.decisions ?? {})) {
     const unum = unumOfFile(name);
-    if (unum === null) continue;
-    const rows = parseCsv(text, DECISION_COLUMNS, `decisions/${name}`);
-    const side = sides[unum] ?? inferSide(model, unum, rows);
+    if (unum !== null) logs.push({ name, unum, rows: parseCsv(text, DECISION_COLUMNS, `decisions/${name}`) });
+  }
+  for (const log of logs) log.side = sides[log.unum] ?? inferSide(model, log.unum, log.rows);
+  // The midfielders of one folder are one team: one without decisions plays where the others do.
+  const found = logs.map((l) => l.side).filter(Boolean);
+  const teamSide = found.length > 0 && found.every((s) => s === found[0]) ? found[0] : null;
+  for (const { name, unum, rows, side: own } of logs) {
+    const side = own ?? teamSide;
     if (!side) {
       notes.push(`decisions/${name}: no decision at a cycle of this game, so it is not shown`);
       continue;
     }
-    const optionText = files.options?.[name];
-    const optionsByCycle = new Map();
-    if (optionText !== undefined) {
-      for (const o of parseCsv(optionText, OPTION_COLUMNS, `decisions/options/${name}`)) {
-        if (!optionsByCycle.has(o.cycle)) optionsByCycle.set(o.cycle, []);
-        optionsByCycle.get(o.cycle).push(o);
-      }
-    } else {
-      notes.push(`decisions/options/${name} is missing: only the chosen option of #${unum} is drawn`);
-    }
-    // Several decisions of one passer in one cycle cannot happen (one kick per cycle), but the
-    // options rows are grouped by cycle, so a repeated cycle takes its rows in order.
-    const used = new Map();
-    for (const row of rows) {
-      const passer = toField(side, row.passer_x, row.passer_y);
-      const target = toField(side, row.target_x, row.target_y);
-      const all = optionsByCycle.get(row.cycle) ?? [];
-      const start = used.get(row.cycle) ?? 0;
-      const count = all.length > 0 ? row.options : 0;
-      used.set(row.cycle, start + count);
-      let options = all.slice(start, start + count).map((o) => ({
-        receiver: o.receiver,
-        target: toField(side, o.target_x, o.target_y),
-        probability: o.probability,
-        chosen: o.chosen === 1,
-        u: heuristics(o),
-        dribble: o.receiver === unum && o.option === count - 1,
-      }));
-      if (options.length === 0) {
-        options = [{ receiver: row.receiver, target, probability: row.probability, chosen: true, u: heuristics(row),
-          dribble: row.action === 'dribble' }];
-      }
-      decisions.push({ cycle: row.cycle, unum, side, action: row.action, receiver: row.receiver, passer, target,
-        probability: row.probability, options, complete: all.length > 0 });
-    }
+    decisions.push(...decisionsOf(unum, side, rows, files.options?.[name], name, notes));
     const episodeText = files.episodes?.[name];
     if (episodeText !== undefined) {
       for (const e of parseCsv(episodeText, EPISODE_COLUMNS, `decisions/episodes/${name}`)) {

@@ -59,35 +59,63 @@ export async function readGameBytes(bytes, onProgress = () => {}) {
     reader.push(decoder.decode());
     return reader.finish();
   }
-  let endedEarly = null;
+  const { endedEarly } = await gunzipInto(bytes, feed, () => reader.stopped || reader.failed, onProgress);
+  reader.push(decoder.decode());
+  return reader.finish(endedEarly);
+}
+
+const damaged = (error) => `the compressed data is cut short or damaged (${error?.message || error})`;
+const DRAINED = Symbol('drained');
+
+// Inflates `bytes` into feed(chunk). The writer is closed only once every output chunk was read:
+// closing a cut stream errors it, and an errored stream drops the chunks still queued, which would
+// lose the end of what a cut log holds. Each write resolves only after its input was inflated and
+// its output queued, so once all writes are done, an empty queue means everything was read.
+async function gunzipInto(bytes, feed, stop, onProgress) {
   const stream = new DecompressionStream('gzip');
   const writer = stream.writable.getWriter();
   const output = stream.readable.getReader();
+  let endedEarly = null;
   const writing = (async () => {
     for (let at = 0; at < bytes.length; at += CHUNK) {
       await writer.write(bytes.subarray(at, at + CHUNK));
       onProgress(Math.min(1, (at + CHUNK) / bytes.length));
     }
-    await writer.close();
-  })().catch((error) => {
-    endedEarly = `the compressed data is cut short or damaged (${error.message || error})`;
+  })().then(() => DRAINED, (error) => {
+    endedEarly = damaged(error);
+    return DRAINED;
   });
+  let next = output.read();
+  let writesDone = false;
   for (;;) {
     let chunk;
     try {
-      chunk = await output.read();
+      chunk = writesDone
+        ? await Promise.race([next, new Promise((resolve) => setTimeout(() => resolve(DRAINED), 0))])
+        : await Promise.race([next, writing]);
     } catch (error) {
-      endedEarly = endedEarly ?? `the compressed data is cut short or damaged (${error.message || error})`;
-      break;
+      endedEarly = endedEarly ?? damaged(error);
+      return { endedEarly };
     }
-    if (chunk.done) break;
+    if (chunk === DRAINED) {
+      if (writesDone) break;
+      writesDone = true;
+      continue;
+    }
+    if (chunk.done) return { endedEarly };
+    next = output.read();
     await feed(chunk.value);
-    if (reader.stopped || reader.failed) {
+    if (stop()) {
       output.cancel().catch(() => {});
-      break;
+      return { endedEarly };
     }
   }
-  await writing;
-  reader.push(decoder.decode());
-  return reader.finish(endedEarly);
+  if (endedEarly) return { endedEarly };
+  try {
+    await writer.close(); // checks the end of the data (a cut stream fails here)
+    for (let chunk = await next; !chunk.done; chunk = await output.read()) await feed(chunk.value);
+  } catch (error) {
+    endedEarly = damaged(error);
+  }
+  return { endedEarly };
 }

@@ -258,6 +258,10 @@ class App {
     $('speed').value = String(this.playback.speed);
     $('following').textContent = this.follow >= 0
       ? `following ${sideOfSlot(this.follow) === 'l' ? m.teamNames[0] : m.teamNames[1]} #${unumOfSlot(this.follow)}` : '';
+    $('opt-cones').checked = this.renderer.options.viewCones;
+    $('opt-stamina').checked = this.renderer.options.stamina;
+    $('opt-offside').checked = this.renderer.options.offside;
+    $('opt-decisions').checked = this.showDecisions;
     const key = `${f}/${active.map((d) => d.cycle + ':' + d.unum).join(',')}`;
     if (key === this.lastPanelKey) return;
     this.lastPanelKey = key;
