@@ -35,8 +35,10 @@ PassLearningAgent::PassLearningAgent(const LearningOptions& options, int self_un
       learner_(record_.weights, options.learning_rate) {
   if (const auto log_path = episodeLogPath(options_, self_unum_); !log_path.empty())
     log_ = std::make_unique<EpisodeLog>(log_path);
-  if (const auto path = decisionLogPath(options_, self_unum_); !path.empty())
+  if (const auto path = decisionLogPath(options_, self_unum_); !path.empty()) {
     decisions_log_ = std::make_unique<DecisionLog>(path);
+    game_episodes_log_ = std::make_unique<EpisodeLog>(decisionEpisodesLogPath(path));
+  }
 }
 
 PassLearningAgent::~PassLearningAgent() = default;
@@ -77,9 +79,18 @@ ActionChoice PassLearningAgent::choosePass(const WorldView& view, std::mt19937_6
     choice.receiver_unum = view.teammates[chosen].unum;
     choice.target = view.teammates[chosen].position;
   }
-  if (decisions_log_)
-    decisions_log_->append({view.current_cycle, actions.size(), choice.dribble, choice.receiver_unum,
-                            view.self_position, choice.target, choice.probability, actions[chosen]});
+  if (decisions_log_) {
+    DecisionLogRow row{view.current_cycle, actions.size(), choice.dribble, choice.receiver_unum,
+                       view.self_position, choice.target, choice.probability, actions[chosen]};
+    row.all_options.reserve(actions.size());
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+      const bool self = i == view.teammates.size();
+      row.all_options.push_back({self ? std::optional<int>(view.self_unum) : view.teammates[i].unum,
+                                 self ? view.self_position : view.teammates[i].position, pi[i], i == chosen,
+                                 actions[i]});
+    }
+    decisions_log_->append(row);
+  }
   return choice;
 }
 
@@ -112,6 +123,8 @@ std::optional<EpisodeReport> PassLearningAgent::finish(const Episode& episode) {
   EpisodeReport report{episode, result.decisions, result.applied, result.reward, learner_.weights()};
   if (episode.length() <= 0) return report;  // not learned from, not logged (r undefined)
   if (log_) log_->append(episode.begin, episode.end, result.reward, result.decisions, learner_.weights());
+  if (game_episodes_log_)
+    game_episodes_log_->append(episode.begin, episode.end, result.reward, result.decisions, learner_.weights());
   if (result.applied) {
     record_.weights = learner_.weights();
     ++record_.episodes_learned;

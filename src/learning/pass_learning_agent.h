@@ -74,6 +74,7 @@ class PassLearningAgent {
   PossessionTracker tracker_;
   std::unique_ptr<EpisodeLog> log_;
   std::unique_ptr<DecisionLog> decisions_log_;
+  std::unique_ptr<EpisodeLog> game_episodes_log_;  // the episodes beside the decision log (one game's)
   std::size_t episodes_since_save_ = 0;
   bool game_ended_ = false;
 };

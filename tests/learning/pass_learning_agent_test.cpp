@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -300,6 +301,45 @@ TEST(PassLearningAgent, TheDecisionLogHasOneRowPerChoiceWithTheChosenHeuristics)
   std::ofstream(dir.path() / "other_8.csv") << "cycle,something else\n";
   options.decision_log = (dir.path() / "other_{unum}.csv").string();
   EXPECT_THROW(PassLearningAgent(options, 8), std::runtime_error);
+}
+
+// The viewer's panel needs every option of a decision, and the time line the game's episodes: both
+// are written beside the decision log (options/, episodes/), in the policy's order, pi summing to 1.
+TEST(PassLearningAgent, BesideTheDecisionLogAreEveryOptionWithPiAndTheGamesEpisodes) {
+  TempDir dir;
+  LearningOptions options = optionsIn(dir, PolicyMode::Learn);
+  options.decision_log = (dir.path() / "decisions" / "mf_{unum}.csv").string();
+  PassLearningAgent agent(options, 8);
+  std::mt19937_64 rng(5);
+  const WorldView v = sampleView(200);
+  feed(agent, 190, 199, NearestToBall::Us);
+  const ActionChoice choice = agent.choosePass(v, rng);
+  const auto report = feed(agent, 200, 215, NearestToBall::Them);
+  ASSERT_TRUE(report && report->learned);
+
+  std::ifstream options_in(dir.path() / "decisions" / "options" / "mf_8.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(options_in, line));
+  EXPECT_EQ(line, DecisionLog::kOptionsHeader);
+  const auto actions = actionsOf(v);
+  const std::array<int, 4> receivers{6, 9, 11, 8};
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    ASSERT_TRUE(std::getline(options_in, line));
+    const Vec2 target = i < v.teammates.size() ? v.teammates[i].position : v.self_position;
+    const DecisionOption expected{receivers[i], target, 0.25, i == actionIndex(choice, v), actions[i]};
+    EXPECT_EQ(line, DecisionLog::formatOptionRow(200, i, expected));
+  }
+  EXPECT_FALSE(std::getline(options_in, line));
+
+  std::ifstream episodes_in(dir.path() / "decisions" / "episodes" / "mf_8.csv");
+  ASSERT_TRUE(std::getline(episodes_in, line));
+  EXPECT_EQ(line, EpisodeLog::kHeader);
+  ASSERT_TRUE(std::getline(episodes_in, line));
+  const EpisodeLogRow row = EpisodeLog::parseRow(line);
+  EXPECT_EQ(row.begin, report->episode.begin);
+  EXPECT_EQ(row.end, report->episode.end);
+  EXPECT_DOUBLE_EQ(row.reward, report->reward);
+  EXPECT_EQ(row.decisions, 1u);
 }
 
 TEST(PassLearningAgent, AMalformedWeightsFileStopsTheStart) {
