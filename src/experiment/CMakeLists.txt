@@ -14,12 +14,14 @@ add_library(experiment
   results/merge.cpp
   series/progress.cpp
   series/series_settings.cpp
+  series/replay_page.cpp
   series/learning_series.cpp
   series/evaluation_series.cpp
   report/table1.cpp
   report/policy_behaviour.cpp
   report/choice_rewards.cpp
   report/figures.cpp
+  report/replay_links.cpp
   report/run_report.cpp
   cli/command_line.cpp
   cli/run_commands.cpp

@@ -50,6 +50,7 @@ struct GameOptionValues {
   std::vector<std::string> server_args, player_args;
   bool keep_text_logs = false;
   bool no_gzip = false;
+  bool html = false;
   int attempts = 2;
 };
 
@@ -65,6 +66,7 @@ void addGameOptions(po::options_description& d, GameOptionValues& v) {
       ("player-arg", po::value(&v.player_args)->composing(), "extra argument for every player")
       ("keep-text-logs", po::bool_switch(&v.keep_text_logs), "keep the .rcl of series games")
       ("no-gzip", po::bool_switch(&v.no_gzip), "leave the .rcg of series games uncompressed")
+      ("html", po::bool_switch(&v.html), "write game.html, a replay page (scripts/view.sh), beside each series game's log")
       ("attempts", po::value(&v.attempts), "times a failing game is tried (default 2)");
 }
 
@@ -84,6 +86,7 @@ GameSettings toSettings(const GameOptionValues& v, const InstallPaths& install) 
   s.player_args = v.player_args;
   s.keep_text_logs = v.keep_text_logs;
   s.gzip_game_logs = !v.no_gzip;
+  s.write_replay_page = v.html;
   s.attempts = v.attempts;
   return s;
 }

@@ -9,6 +9,7 @@
 #include "experiment/report/choice_rewards.h"
 #include "experiment/report/figures.h"
 #include "experiment/report/policy_behaviour.h"
+#include "experiment/report/replay_links.h"
 #include "experiment/report/table1.h"
 #include "experiment/results/results_file.h"
 #include "experiment/series/evaluation_series.h"
@@ -98,6 +99,7 @@ std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>
         "probability of at least that many wins if each game were won at our N = 0 win rate.\n\n"
      << table1Markdown(rows) << "\n"
      << "Figures: fig2.png (r50 per midfielder), fig3.png (w1..w5 of midfielder 8); data in figures/.\n\n"
+     << replayLinksMarkdown(run, checkpoints)
      << "## The weights at the checkpoints\n\n"
      << checkpointWeightsMarkdown(run, checkpoints) << "\n"
      << "## What the evaluated midfielders chose\n\n"

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "experiment/run/child_process.h"
+#include "experiment/series/replay_page.h"
 #include "experiment/util/files.h"
 
 namespace pg::experiment {
@@ -58,8 +59,7 @@ void tidyGameFolder(const GameSettings& settings, const fs::path& game_dir) {
     if (entry.path().extension() == ".rcg") game_logs.push_back(entry.path());
   }
   const fs::path gzip = settings.gzip_game_logs ? findInPath("gzip") : fs::path();
-  if (gzip.empty()) return;
-  for (const auto& log : game_logs) {
+  for (const auto& log : gzip.empty() ? std::vector<fs::path>{} : game_logs) {
     try {
       ChildProcess compressor(LaunchSpec{gzip, {"-f", log.string()}, game_dir / "gzip.log", {}, {}});
       while (compressor.running()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -69,6 +69,7 @@ void tidyGameFolder(const GameSettings& settings, const fs::path& game_dir) {
   }
   if (fs::exists(game_dir / "gzip.log") && fs::file_size(game_dir / "gzip.log", error) == 0)
     fs::remove(game_dir / "gzip.log", error);
+  if (settings.write_replay_page) writeReplayPage(settings, game_dir);
 }
 
 fs::path gameFolder(const fs::path& out, const std::string& prefix, int game) {

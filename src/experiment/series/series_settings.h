@@ -23,6 +23,7 @@ struct GameSettings {
   bool keep_text_logs = false;  // keep the .rcl of series games (the .rcg is always kept)
   bool gzip_game_logs = true;   // gzip the .rcg of series games (a full game is about 20 MB, 2 MB gzipped)
   int attempts = 2;             // a game that fails (timeout, crash) is played again once
+  bool write_replay_page = false;  // --html: game.html beside each game's log (series/replay_page.h)
   StartPacing pacing;
 };
 
@@ -47,7 +48,8 @@ GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, 
 GameRecord seriesRecord(int game, const GameOutcome& outcome, std::uint64_t seed);
 
 // Removes what a series does not keep (.rcl unless asked to keep it) and gzips the .rcg (when gzip is
-// installed and the settings ask for it; the monitor and log players read .rcg.gz).
+// installed and the settings ask for it; the monitor and log players read .rcg.gz); then, when asked,
+// writes the game's replay page.
 void tidyGameFolder(const GameSettings& settings, const std::filesystem::path& game_dir);
 
 // "games/learn_007"
