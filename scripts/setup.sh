@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what the project needs (Debian packages only, and only those missing), then configures and
-# builds into build/. Safe to run again: nothing is installed twice and the build is incremental.
+# Installs what the project needs (Debian packages, and the viewer tests' node packages from
+# package-lock.json; only what is missing), then configures and builds into build/. Safe to run
+# again: nothing is installed twice and the build is incremental.
 # Usage: scripts/setup.sh [--no-build] [--build-dir DIR] [extra cmake -D options...]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -17,11 +18,15 @@ while [ $# -gt 0 ]; do
   shift
 done
 
-packages=(g++ cmake make libeigen3-dev libboost-dev libboost-program-options-dev libgtest-dev gnuplot-nox)
+# chromium and a font: the replay viewer's tests in a real browser (src/viewer)
+packages=(g++ cmake make libeigen3-dev libboost-dev libboost-program-options-dev libgtest-dev gnuplot-nox
+          chromium fonts-dejavu-core)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# node 18 or later and npm (view.sh and the viewer tests); Debian's, unless a node is there already
+command -v node > /dev/null && command -v npm > /dev/null || missing+=(nodejs npm)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
   if [ "$(id -u)" -ne 0 ]; then
@@ -31,6 +36,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# puppeteer-core (pinned in package-lock.json) drives Debian's chromium; it downloads no browser.
+if [ ! -f "$root/node_modules/.package-lock.json" ] || [ "$root/package-lock.json" -nt "$root/node_modules/.package-lock.json" ]; then
+  echo "setup: installing the node packages of package-lock.json"
+  (cd "$root" && npm ci --no-audit --no-fund --loglevel=error)
 fi
 
 [ "$do_build" -eq 1 ] || exit 0

@@ -40,7 +40,8 @@ for (let r = 0; r < runs; r++) {
   await page.goto(`file://${file}`);
   await page.waitForFunction(() => window.viewer?.app?.stats.rendered > 0 || window.viewer?.result.error, { timeout: 60000, polling: 10 });
   const loadMs = Date.now() - started;
-  const info = await page.evaluate(() => ({ read: window.viewer.result.loadMs, frames: window.viewer.app.model.frameCount,
+  const info = await page.evaluate(() => ({ read: window.viewer.result.loadMs, start: window.viewer.result.scriptStartMs,
+    decode: window.viewer.result.decodeMs, parse: window.viewer.result.readMs, frames: window.viewer.app.model.frameCount,
     last: window.viewer.app.model.time[window.viewer.app.model.frameCount - 1] }));
   const play = await page.evaluate((seconds) => new Promise((resolve) => {
     const app = window.viewer.app;
@@ -56,7 +57,7 @@ for (let r = 0; r < runs; r++) {
     }, seconds * 1000);
   }), playSeconds);
   console.log(`run ${r + 1}: ${info.frames} records (to cycle ${info.last}); first picture after ${loadMs} ms ` +
-    `(reading ${Math.round(info.read)} ms); x16: ${play.recordsPerSecond.toFixed(0)} records/s, ${play.drawsPerSecond.toFixed(0)} pictures/s`);
+    `(script starts at ${Math.round(info.start)} ms, base64 ${Math.round(info.decode)} ms, gunzip + read ${Math.round(info.parse)} ms); x16: ${play.recordsPerSecond.toFixed(0)} records/s, ${play.drawsPerSecond.toFixed(0)} pictures/s`);
   loads.push(loadMs);
   reads.push(info.read);
   rates.push(play.recordsPerSecond);

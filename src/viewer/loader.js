@@ -6,7 +6,13 @@ import { RcgReader, estimateFrames } from './reader.js';
 
 const BASE64 = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/';
 
+// Uint8Array.fromBase64 where the browser has it (native and fast; it skips the line breaks).
 export function base64ToBytes(text) {
+  if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(text.trim());
+  return decodeBase64(text);
+}
+
+export function decodeBase64(text) {
   const table = new Uint8Array(128).fill(255);
   for (let i = 0; i < BASE64.length; i++) table[BASE64.charCodeAt(i)] = i;
   const clean = text.replace(/[^A-Za-z0-9+/]/g, '');

@@ -307,13 +307,16 @@ async function load() {
   const started = performance.now();
   const bar = $('progress-bar');
   const data = $('rcg-data');
-  const result = { loadMs: null, error: null, warning: null };
+  // times in ms: scriptStart from the navigation, decode (base64) and read (gunzip + parse) durations
+  const result = { loadMs: null, scriptStartMs: started, decodeMs: null, readMs: null, error: null, warning: null };
   window.viewer = { result, app: null };
   try {
     const bytes = base64ToBytes(data ? data.textContent : '');
+    result.decodeMs = performance.now() - started;
     const read = await readGameBytes(bytes, (share) => {
       bar.style.width = `${Math.round(share * 100)}%`;
     });
+    result.readMs = performance.now() - started - result.decodeMs;
     $('progress').hidden = true;
     if (read.error) {
       result.error = read.error;

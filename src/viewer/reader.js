@@ -131,22 +131,43 @@ class ShowScanner {
   }
 }
 
+// Reads "0x1f" or "0" (the player state) without making a substring.
+function readState(sc) {
+  sc.skipSpace();
+  const s = sc.s;
+  let i = sc.i;
+  let value = 0;
+  if (s.charCodeAt(i) === 48 && s.charCodeAt(i + 1) === 120) {
+    i += 2;
+    const start = i;
+    for (;;) {
+      const c = s.charCodeAt(i);
+      const digit = c >= 48 && c <= 57 ? c - 48 : c >= 97 && c <= 102 ? c - 87 : c >= 65 && c <= 70 ? c - 55 : -1;
+      if (digit < 0) break;
+      value = value * 16 + digit;
+      i++;
+    }
+    if (i === start) sc.fail('player state');
+    sc.i = i;
+    return value;
+  }
+  return sc.number();
+}
+
 function readPlayer(sc, model, frame) {
   // ((l 1) TYPE STATE X Y VX VY BODY NECK [POINT_X POINT_Y] (v h 90) [(fp D DIR)] (s ...) [(f l 1)] (c ...))
   sc.expect('(');
-  const side = sc.word();
-  if (side !== 'l' && side !== 'r') sc.fail(`player side '${side}'`);
+  const sideCode = sc.peek();
+  if (sideCode !== 108 && sideCode !== 114) sc.fail('player side');
+  sc.i++;
   const unum = sc.number();
   if (!(unum >= 1 && unum <= 11 && Number.isInteger(unum))) sc.fail(`player number ${unum}`);
   sc.expect(')');
-  const slot = slotOf(side, unum);
+  const slot = slotOf(sideCode === 108 ? 'l' : 'r', unum);
   const o = model.playerOffset(frame, slot);
   const p = model.players;
   p[o + P.type] = sc.number();
-  const stateText = sc.word();
-  const state = stateText.startsWith('0x') ? parseInt(stateText.slice(2), 16) : Number(stateText);
-  if (!Number.isFinite(state)) sc.fail(`player state '${stateText}'`);
-  model.state[frame * PLAYER_SLOTS + slot] = state;
+  model.state[frame * PLAYER_SLOTS + slot] = readState(sc);
   p[o + P.x] = sc.number();
   p[o + P.y] = sc.number();
   p[o + P.vx] = sc.number();
@@ -160,20 +181,25 @@ function readPlayer(sc, model, frame) {
     p[o + P.pointX] = NaN;
     p[o + P.pointY] = NaN;
   }
+  const str = sc.s;
   while (sc.peek() === 40) {
     sc.i++;
-    const tag = sc.word();
-    if (tag === 'v') {
-      p[o + P.viewHigh] = sc.word() === 'h' ? 1 : 0;
+    sc.skipSpace();
+    // the tag: v, s, f (one letter and a space) or another (fp, c, ...) that is skipped
+    const tag = str.charCodeAt(sc.i + 1) === 32 ? str.charCodeAt(sc.i) : 0;
+    if (tag !== 0) sc.i++;
+    if (tag === 118) {
+      p[o + P.viewHigh] = sc.peek() === 104 ? 1 : 0; // h(igh) or l(ow)
+      sc.word();
       p[o + P.viewAngle] = sc.number();
       sc.expect(')');
-    } else if (tag === 's') {
+    } else if (tag === 115) {
       p[o + P.stamina] = sc.number();
       p[o + P.effort] = sc.number();
       p[o + P.recovery] = sc.number();
       p[o + P.capacity] = sc.atNumber() ? sc.number() : NaN;
       sc.expect(')');
-    } else if (tag === 'f') {
+    } else if (tag === 102) {
       const focusSide = sc.word();
       const focusUnum = sc.number();
       p[o + P.focus] = focusSide === 'l' ? focusUnum : -focusUnum;

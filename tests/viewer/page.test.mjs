@@ -8,6 +8,7 @@ import zlib from 'node:zlib';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { wrapModule, bundleScript, buildPage } from '../../src/viewer/build_page.mjs';
+import { decodeBase64 } from '../../src/viewer/loader.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const view = path.join(root, 'scripts', 'view.sh');
@@ -24,6 +25,14 @@ test('modules become functions of the modules before them', () => {
   assert.match(out, /return \{ f, K \};/);
   assert.throws(() => wrapModule('c', "import x from './a.js';\n"), /does not know/);
   new Function(bundleScript()); // the joined script parses
+});
+
+test('base64 as the page decodes it where the browser has no Uint8Array.fromBase64', () => {
+  for (const length of [0, 1, 2, 3, 4, 5, 1000, 4099]) {
+    const bytes = Buffer.from(Array.from({ length }, (_, i) => (i * 37 + 11) & 255));
+    const text = bytes.toString('base64').replace(/.{1,120}/g, '$&\n');
+    assert.deepEqual(Buffer.from(decodeBase64(text)), bytes, `${length} bytes`);
+  }
 });
 
 test('the page holds the gzipped log, the script and no reference to anything outside it', () => {
