@@ -10,7 +10,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
-import { readRcgText } from './reader.js';
+import { readRcgBytes } from './reader.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 
@@ -54,11 +54,11 @@ export function readDecisionDir(dir) {
   return files;
 }
 
-// The log's text, and a note when the gzip data ends early (what came before is still returned).
-export function logText(bytes) {
-  if (!(bytes[0] === 0x1f && bytes[1] === 0x8b)) return { text: bytes.toString('utf8'), endedEarly: null };
+// The log's bytes, and a note when the gzip data ends early (what came before is still returned).
+export function logBytes(bytes) {
+  if (!(bytes[0] === 0x1f && bytes[1] === 0x8b)) return { data: bytes, endedEarly: null };
   try {
-    return { text: zlib.gunzipSync(bytes).toString('utf8'), endedEarly: null };
+    return { data: zlib.gunzipSync(bytes), endedEarly: null };
   } catch (error) {
     let partial = Buffer.alloc(0);
     try {
@@ -66,8 +66,18 @@ export function logText(bytes) {
     } catch {
       // damaged inside, not only cut short: nothing can be read
     }
-    return { text: partial.toString('utf8'), endedEarly: `the compressed data is cut short or damaged (${error.message})` };
+    return { data: partial, endedEarly: `the compressed data is cut short or damaged (${error.message})` };
   }
+}
+
+// The base64 in pieces of 64 kB, each its own inert script element: Chromium parses many short text
+// nodes about twice as fast as one of several megabytes.
+function dataScripts(base64) {
+  const pieces = [];
+  for (let at = 0; at < base64.length; at += 1 << 16) {
+    pieces.push(`<script type="application/octet-stream" class="rcg-data">${base64.slice(at, at + (1 << 16))}</script>`);
+  }
+  return pieces.join('\n');
 }
 
 const scriptSafe = (text) => text.replace(/<\/(script)/gi, '<\\/$1').replace(/<!--/g, '<\\!--');
@@ -79,7 +89,7 @@ export function buildPage({ rcgBytes, title, decisionFiles = null, sides = {} })
   const values = {
     TITLE: title.replace(/[<>&]/g, '_'),
     STYLE: fs.readFileSync(path.join(here, 'page.css'), 'utf8'),
-    RCG_BASE64: Buffer.from(gz).toString('base64').replace(/.{1,120}/g, '$&\n'),
+    RCG_DATA: dataScripts(Buffer.from(gz).toString('base64')),
     DECISIONS_JSON: scriptSafe(decisions),
     SCRIPT: scriptSafe(bundleScript()),
   };
@@ -117,8 +127,8 @@ export function main(argv) {
   if (game === null) usage('no game log given');
   if (!fs.existsSync(game)) usage(`${game}: no such file`);
   const bytes = fs.readFileSync(game);
-  const { text, endedEarly } = logText(bytes);
-  const read = readRcgText(text, endedEarly);
+  const { data, endedEarly } = logBytes(bytes);
+  const read = readRcgBytes(new Uint8Array(data.buffer, data.byteOffset, data.length), endedEarly);
   if (read.error) {
     process.stderr.write(`view: ${game}: ${read.error}; no page written\n`);
     process.exit(2);

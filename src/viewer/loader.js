@@ -48,10 +48,9 @@ const CHUNK = 1 << 18;
 export async function readGameBytes(bytes, onProgress = () => {}) {
   const gzip = isGzip(bytes);
   const reader = new RcgReader({ expectedFrames: estimateFrames(bytes.length * (gzip ? 9 : 1)) });
-  const decoder = new TextDecoder('utf-8');
   let lastPause = performance.now();
   const feed = async (chunk) => {
-    reader.push(decoder.decode(chunk, { stream: true }));
+    reader.push(chunk);
     if (performance.now() - lastPause > 40) {
       await pause();
       lastPause = performance.now();
@@ -62,11 +61,9 @@ export async function readGameBytes(bytes, onProgress = () => {}) {
       await feed(bytes.subarray(at, at + CHUNK));
       onProgress(Math.min(1, (at + CHUNK) / bytes.length));
     }
-    reader.push(decoder.decode());
     return reader.finish();
   }
   const { endedEarly } = await gunzipInto(bytes, feed, () => reader.stopped || reader.failed, onProgress);
-  reader.push(decoder.decode());
   return reader.finish(endedEarly);
 }
 

@@ -306,12 +306,12 @@ function embeddedDecisionFiles() {
 async function load() {
   const started = performance.now();
   const bar = $('progress-bar');
-  const data = $('rcg-data');
   // times in ms: scriptStart from the navigation, decode (base64) and read (gunzip + parse) durations
   const result = { loadMs: null, scriptStartMs: started, decodeMs: null, readMs: null, error: null, warning: null };
   window.viewer = { result, app: null };
   try {
-    const bytes = base64ToBytes(data ? data.textContent : '');
+    const pieces = [...document.querySelectorAll('script.rcg-data')].map((e) => e.textContent);
+    const bytes = base64ToBytes(pieces.join(''));
     result.decodeMs = performance.now() - started;
     const read = await readGameBytes(bytes, (share) => {
       bar.style.width = `${Math.round(share * 100)}%`;

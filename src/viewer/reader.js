@@ -1,6 +1,7 @@
 // Reads an rcssserver game log (.rcg) in the text formats 4, 5 and 6 ("ULG4".."ULG6") line by
-// line into a GameModel. Text arrives in chunks (as it comes out of the decompressor), so a page
-// can show progress. The first bad line stops the reading: what came before it is kept, and
+// line into a GameModel. Bytes arrive in chunks (as they come out of the decompressor), so a page
+// can show progress; show records are scanned as bytes (no text decoding, no substrings: a full
+// game has some 20 MB of them), the few other records are decoded and matched. The first bad line stops the reading: what came before it is kept, and
 // `stopped` says where and why, so a damaged log still shows everything up to the damage.
 
 import { GameModel, P, PLAYER_SLOTS, slotOf } from './model.js';
@@ -30,26 +31,31 @@ export function checkHeader(firstLine) {
     `not an rcssserver game log: it should start with ULG4, ULG5 or ULG6, but starts with "${shown}"`);
 }
 
-// A cursor over one show line. Numbers are read by hand (no substrings) because a full game has
-// some 20 MB of show records.
+// A cursor over one show line: bytes b[i..end).
 class ShowScanner {
-  constructor(text) {
-    this.s = text;
-    this.i = 0;
+  constructor(bytes, start, end) {
+    this.b = bytes;
+    this.i = start;
+    this.start = start;
+    this.end = end;
   }
 
   fail(what) {
-    throw new RcgFormatError(`${what} at column ${this.i + 1}`);
+    throw new RcgFormatError(`${what} at column ${this.i - this.start + 1}`);
   }
 
   skipSpace() {
-    const s = this.s;
-    while (this.i < s.length && s.charCodeAt(this.i) <= 32) this.i++;
+    const b = this.b;
+    const end = this.end;
+    let i = this.i;
+    while (i < end && b[i] <= 32) i++;
+    this.i = i;
   }
 
+  // The next byte after spaces, -1 at the end of the line.
   peek() {
     this.skipSpace();
-    return this.s.charCodeAt(this.i);
+    return this.i < this.end ? this.b[this.i] : -1;
   }
 
   expect(ch) {
@@ -59,15 +65,15 @@ class ShowScanner {
 
   word() {
     this.skipSpace();
+    const b = this.b;
     const start = this.i;
-    const s = this.s;
-    while (this.i < s.length) {
-      const c = s.charCodeAt(this.i);
+    while (this.i < this.end) {
+      const c = b[this.i];
       if (c <= 32 || c === 40 || c === 41) break;
       this.i++;
     }
     if (this.i === start) this.fail('expected a word');
-    return s.slice(start, this.i);
+    return String.fromCharCode.apply(null, b.subarray(start, this.i));
   }
 
   atNumber() {
@@ -77,43 +83,44 @@ class ShowScanner {
 
   number() {
     this.skipSpace();
-    const s = this.s;
+    const b = this.b;
+    const end = this.end;
     let i = this.i;
     let sign = 1;
-    if (s.charCodeAt(i) === 45) {
+    if (i < end && b[i] === 45) {
       sign = -1;
       i++;
-    } else if (s.charCodeAt(i) === 43) i++;
+    } else if (i < end && b[i] === 43) i++;
     let value = 0;
     let digits = 0;
-    let c = s.charCodeAt(i);
+    let c = i < end ? b[i] : -1;
     while (c >= 48 && c <= 57) {
       value = value * 10 + (c - 48);
       digits++;
-      c = s.charCodeAt(++i);
+      c = ++i < end ? b[i] : -1;
     }
     if (c === 46) {
       let scale = 0.1;
-      c = s.charCodeAt(++i);
+      c = ++i < end ? b[i] : -1;
       while (c >= 48 && c <= 57) {
         value += (c - 48) * scale;
         scale *= 0.1;
         digits++;
-        c = s.charCodeAt(++i);
+        c = ++i < end ? b[i] : -1;
       }
     }
     if (digits === 0) this.fail('expected a number');
     if (c === 101 || c === 69) {
       // exponent: rare, so let the library do it
       let j = i + 1;
-      if (s.charCodeAt(j) === 45 || s.charCodeAt(j) === 43) j++;
-      while (s.charCodeAt(j) >= 48 && s.charCodeAt(j) <= 57) j++;
-      value = Number(s.slice(this.i, j));
+      if (j < end && (b[j] === 45 || b[j] === 43)) j++;
+      while (j < end && b[j] >= 48 && b[j] <= 57) j++;
+      value = Number(String.fromCharCode.apply(null, b.subarray(this.i, j)));
       if (!Number.isFinite(value)) this.fail('expected a number');
       this.i = j;
       return value;
     }
-    if (!(c <= 32 || c === 40 || c === 41 || Number.isNaN(c))) this.fail('expected a number');
+    if (!(c <= 32 || c === 40 || c === 41)) this.fail('expected a number');
     this.i = i;
     return sign * value;
   }
@@ -121,9 +128,9 @@ class ShowScanner {
   // Skips a list whose '(' was already read, up to and including its ')'.
   skipRest() {
     let depth = 1;
-    const s = this.s;
-    while (this.i < s.length && depth > 0) {
-      const c = s.charCodeAt(this.i++);
+    const b = this.b;
+    while (this.i < this.end && depth > 0) {
+      const c = b[this.i++];
       if (c === 40) depth++;
       else if (c === 41) depth--;
     }
@@ -134,14 +141,14 @@ class ShowScanner {
 // Reads "0x1f" or "0" (the player state) without making a substring.
 function readState(sc) {
   sc.skipSpace();
-  const s = sc.s;
+  const b = sc.b;
   let i = sc.i;
   let value = 0;
-  if (s.charCodeAt(i) === 48 && s.charCodeAt(i + 1) === 120) {
+  if (i + 1 < sc.end && b[i] === 48 && b[i + 1] === 120) {
     i += 2;
     const start = i;
     for (;;) {
-      const c = s.charCodeAt(i);
+      const c = i < sc.end ? b[i] : -1;
       const digit = c >= 48 && c <= 57 ? c - 48 : c >= 97 && c <= 102 ? c - 87 : c >= 65 && c <= 70 ? c - 55 : -1;
       if (digit < 0) break;
       value = value * 16 + digit;
@@ -181,12 +188,12 @@ function readPlayer(sc, model, frame) {
     p[o + P.pointX] = NaN;
     p[o + P.pointY] = NaN;
   }
-  const str = sc.s;
+  const bytes = sc.b;
   while (sc.peek() === 40) {
     sc.i++;
     sc.skipSpace();
     // the tag: v, s, f (one letter and a space) or another (fp, c, ...) that is skipped
-    const tag = str.charCodeAt(sc.i + 1) === 32 ? str.charCodeAt(sc.i) : 0;
+    const tag = sc.i + 1 < sc.end && bytes[sc.i + 1] === 32 ? bytes[sc.i] : 0;
     if (tag !== 0) sc.i++;
     if (tag === 118) {
       p[o + P.viewHigh] = sc.peek() === 104 ? 1 : 0; // h(igh) or l(ow)
@@ -211,8 +218,8 @@ function readPlayer(sc, model, frame) {
   sc.expect(')');
 }
 
-function readShow(line, model) {
-  const sc = new ShowScanner(line);
+function readShow(bytes, start, end, model) {
+  const sc = new ShowScanner(bytes, start, end);
   sc.expect('(');
   if (sc.word() !== 'show') sc.fail('expected show');
   const time = sc.number();
@@ -245,7 +252,6 @@ export function readParams(line) {
 }
 
 function readLine(line, model) {
-  if (line.startsWith('(show ')) return readShow(line, model);
   let m;
   if ((m = /^\(playmode (\d+) ([A-Za-z_0-9]+)\)\s*$/.exec(line))) {
     model.setPlayMode(Number(m[1]), m[2]);
@@ -273,12 +279,30 @@ export function estimateFrames(textBytes) {
   return Math.ceil(textBytes / 2300) + 64;
 }
 
+const NEWLINE = 10;
+const SHOW = [40, 115, 104, 111, 119, 32]; // "(show "
+const latin1 = (bytes) => String.fromCharCode.apply(null, bytes);
+const utf8 = new TextDecoder('utf-8');
+
+function startsWithShow(bytes, start, end) {
+  if (end - start < SHOW.length) return false;
+  for (let k = 0; k < SHOW.length; k++) if (bytes[start + k] !== SHOW[k]) return false;
+  return true;
+}
+
+function concatBytes(a, b) {
+  const out = new Uint8Array(a.length + b.length);
+  out.set(a, 0);
+  out.set(b, a.length);
+  return out;
+}
+
 export class RcgReader {
   // expectedFrames: a guess of the record count, so the arrays are allocated once.
   constructor({ expectedFrames = 1024 } = {}) {
     this.model = new GameModel(Math.max(16, expectedFrames));
     this.lineNumber = 0;
-    this.pending = '';
+    this.pending = new Uint8Array(0); // the start of a line that goes on in the next chunk
     this.stopped = null; // {line, time, reason} once a bad line stopped the reading
     this.headerError = null;
   }
@@ -287,36 +311,53 @@ export class RcgReader {
     return this.headerError !== null;
   }
 
-  push(text) {
+  // A chunk of the log's bytes (Uint8Array).
+  push(chunk) {
     if (this.stopped || this.headerError) return;
-    let data = this.pending + text;
-    let start = 0;
-    for (;;) {
-      const end = data.indexOf('\n', start);
-      if (end < 0) break;
-      this.handle(data.slice(start, end));
-      start = end + 1;
-      if (this.stopped || this.headerError) return;
+    let from = 0;
+    if (this.pending.length > 0) {
+      const newline = chunk.indexOf(NEWLINE);
+      if (newline < 0) {
+        this.pending = concatBytes(this.pending, chunk);
+        this.checkEarlyHeader();
+        return;
+      }
+      const line = concatBytes(this.pending, chunk.subarray(0, newline));
+      this.pending = new Uint8Array(0);
+      this.handle(line, 0, line.length);
+      from = newline + 1;
     }
-    this.pending = data.slice(start);
-    // The header comes first: a file that is no game log is refused after its first bytes.
+    while (!this.stopped && !this.headerError) {
+      const newline = chunk.indexOf(NEWLINE, from);
+      if (newline < 0) break;
+      this.handle(chunk, from, newline);
+      from = newline + 1;
+    }
+    if (this.stopped || this.headerError) return;
+    this.pending = chunk.slice(from);
+    this.checkEarlyHeader();
+  }
+
+  // The header comes first: a file that is no game log is refused after its first bytes.
+  checkEarlyHeader() {
     if (this.lineNumber === 0 && this.pending.length >= 64) {
-      const header = checkHeader(this.pending);
+      const header = checkHeader(latin1(this.pending.subarray(0, 64)));
       if (header instanceof RcgFormatError) this.headerError = header;
     }
   }
 
-  handle(rawLine) {
-    const line = rawLine.endsWith('\r') ? rawLine.slice(0, -1) : rawLine;
+  handle(bytes, start, rawEnd) {
+    const end = rawEnd > start && bytes[rawEnd - 1] === 13 ? rawEnd - 1 : rawEnd;
     this.lineNumber++;
     if (this.lineNumber === 1) {
-      const header = checkHeader(line);
+      const header = checkHeader(latin1(bytes.subarray(start, Math.min(end, start + 200))));
       if (header instanceof RcgFormatError) this.headerError = header;
       else this.model.version = header.version;
       return;
     }
     try {
-      readLine(line, this.model);
+      if (startsWithShow(bytes, start, end)) readShow(bytes, start, end, this.model);
+      else readLine(utf8.decode(bytes.subarray(start, end)), this.model);
     } catch (error) {
       if (!(error instanceof RcgFormatError)) throw error;
       this.stop(`line ${this.lineNumber}: ${error.message}`);
@@ -334,8 +375,8 @@ export class RcgReader {
   finish(endedEarly = null) {
     if (!this.stopped && !this.headerError && this.pending.length > 0) {
       const last = this.pending;
-      this.pending = '';
-      this.handle(last);
+      this.pending = new Uint8Array(0);
+      this.handle(last, 0, last.length);
     }
     if (!this.headerError && this.lineNumber === 0) this.headerError = new RcgFormatError('the file is empty');
     if (!this.stopped && !this.headerError && endedEarly) this.stop(endedEarly);
@@ -359,11 +400,15 @@ export class RcgReader {
   }
 }
 
-// The whole text at once (tests, the page builder), cut into chunks like a stream would be.
-export function readRcgText(text, endedEarly = null, chunkSize = 1 << 16) {
-  const reader = new RcgReader({ expectedFrames: estimateFrames(text.length) });
-  for (let i = 0; i < text.length && !reader.stopped && !reader.failed; i += chunkSize) {
-    reader.push(text.slice(i, i + chunkSize));
+// The whole log at once (tests, the page builder), cut into chunks like a stream would be.
+export function readRcgBytes(bytes, endedEarly = null, chunkSize = 1 << 16) {
+  const reader = new RcgReader({ expectedFrames: estimateFrames(bytes.length) });
+  for (let i = 0; i < bytes.length && !reader.stopped && !reader.failed; i += chunkSize) {
+    reader.push(bytes.subarray(i, i + chunkSize));
   }
   return reader.finish(endedEarly);
+}
+
+export function readRcgText(text, endedEarly = null, chunkSize = 1 << 16) {
+  return readRcgBytes(new TextEncoder().encode(text), endedEarly, chunkSize);
 }

@@ -38,10 +38,11 @@ test('base64 as the page decodes it where the browser has no Uint8Array.fromBase
 test('the page holds the gzipped log, the script and no reference to anything outside it', () => {
   const raw = fs.readFileSync(realLog);
   const html = buildPage({ rcgBytes: raw, title: 'agent2d' });
-  const b64 = /<script type="application\/octet-stream" id="rcg-data">([^<]*)<\/script>/.exec(html)[1];
-  assert.deepEqual(zlib.gunzipSync(Buffer.from(b64, 'base64')), raw);
+  const pieces = [...html.matchAll(/<script type="application\/octet-stream" class="rcg-data">([^<]*)<\/script>/g)].map((m) => m[1]);
+  assert.ok(pieces.length > 1 && pieces.every((p) => p.length <= 65536));
+  assert.deepEqual(zlib.gunzipSync(Buffer.from(pieces.join(''), 'base64')), raw);
   assert.doesNotMatch(html, /<script[^>]+src=|<link[^>]+href=|https?:\/\//);
-  assert.equal((html.match(/<\/script>/g) || []).length, 3);
+  assert.equal((html.match(/<\/script>/g) || []).length, pieces.length + 2);
 });
 
 test('view.sh writes the page beside the log and prints its path; the decisions go in with --decisions', () => {
