@@ -11,7 +11,7 @@ import { fileURLToPath } from 'node:url';
 import puppeteer from 'puppeteer-core';
 import { buildPage, readDecisionDir } from '../../src/viewer/build_page.mjs';
 import { readRcgText } from '../../src/viewer/reader.js';
-import { buildDecisions, probabilityColour } from '../../src/viewer/decisions.js';
+import { buildDecisions, probabilityColour, rewardColour } from '../../src/viewer/decisions.js';
 import { COLOURS, teamColour, offsideLines } from '../../src/viewer/renderer.js';
 import { P, PLAYER_SLOTS } from '../../src/viewer/model.js';
 
@@ -233,6 +233,19 @@ test('decisions: n jumps to the next one, its options are drawn in the colour of
   assert.equal(await text(page, 'cycle'), String(first.cycle));
   const listed = await page.$$eval('#decision-list li', (lis) => lis.length);
   assert.equal(listed, decisions.size);
+  await page.click('#decision-list li:nth-child(3)');
+  await settle(page);
+  assert.equal(await text(page, 'cycle'), String(decisions.decisions[2].cycle), 'a click in the list jumps there');
+  // the longest episode's band on the time line, in the colour of its r
+  const episode = [...decisions.episodes].sort((a, b) => b.end - b.begin - (a.end - a.begin))[0];
+  const band = await page.evaluate((begin, end, side) => {
+    const app = window.viewer.app;
+    const t = app.timeline;
+    const x = Math.round((t.xOfFrame(app.model.frameOfCycle(begin)) + t.xOfFrame(app.model.frameOfCycle(end))) / 2);
+    return [...t.canvas.getContext('2d').getImageData(x, side === 'l' ? 6 : 16, 1, 1).data].slice(0, 3);
+  }, episode.begin, episode.end, episode.side);
+  const want = rewardColour(episode.reward, decisions.rewardRange()).match(/\d+/g).map(Number);
+  assert.ok(near(band, want, 12), `episode band ${band}, want ${want}`);
   await key(page, 'd');
   assert.equal(await page.$$eval('#decision-panel table', (t) => t.length), 0, 'the d key hides the decisions');
   await page.close();
