@@ -118,7 +118,11 @@ export function main(argv) {
       const m = /^(\d+)=([lr])$/.exec(argv[++i] ?? '');
       if (!m) usage('--side wants UNUM=l or UNUM=r');
       sides[m[1]] = m[2];
-    } else if (a === '-h' || a === '--help') usage('writes one self-contained HTML replay of a game log');
+    } else if (a === '-h' || a === '--help') {
+      process.stdout.write('usage: scripts/view.sh GAME.rcg[.gz] [--decisions DIR] [--out FILE.html] [--side UNUM=l|r]\n' +
+        'writes one self-contained HTML replay of a game log and prints its path (see src/viewer/README.md)\n');
+      process.exit(0);
+    }
     else if (a.startsWith('-')) usage(`unknown option '${a}'`);
     else if (game === null) game = a;
     else usage(`one game log only ('${a}' is a second one)`);

@@ -90,7 +90,7 @@ export class Playback {
     if (!this.playing) return false;
     const before = this.frame;
     if (this.lastTick !== null) {
-      const elapsed = Math.min(250, now - this.lastTick); // a hidden tab does not jump ahead
+      const elapsed = Math.min(1000, now - this.lastTick); // a tab hidden for long does not jump ahead
       this.position += (elapsed / this.stepMs) * this.speed;
     }
     this.lastTick = now;

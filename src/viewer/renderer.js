@@ -168,7 +168,7 @@ export class Renderer {
     ctx.moveTo(x, y);
     ctx.arc(x, y, reach, face - half, face + half);
     ctx.closePath();
-    ctx.fillStyle = sideOfSlot(slot) === 'l' ? 'rgba(245,208,0,0.07)' : 'rgba(232,56,79,0.07)';
+    ctx.fillStyle = sideOfSlot(slot) === 'l' ? 'rgba(245,208,0,0.05)' : 'rgba(232,56,79,0.05)';
     ctx.fill();
     ctx.beginPath();
     ctx.arc(x, y, model.param('visible_distance', 3) * v.scale, 0, 2 * Math.PI);
