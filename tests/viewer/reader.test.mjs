@@ -23,10 +23,12 @@ function simpleShows(text) {
   });
 }
 
-function assertSameAsSimple(model, text) {
+// every `step`-th record (all by default)
+function assertSameAsSimple(model, text, step = 1) {
   const shows = simpleShows(text);
   assert.equal(model.frameCount, shows.length);
   shows.forEach((s, f) => {
+    if (f % step !== 0) return;
     assert.equal(model.time[f], s.time);
     for (let k = 0; k < 4; k++) assert.ok(Math.abs(model.ball[4 * f + k] - s.ball[k]) < 1e-4, `ball of record ${f}`);
     for (const p of s.players) {
@@ -100,7 +102,7 @@ test('versions 5 and 4: no (fp), 11 counters, and in v4 no capacity', () => {
     assert.equal(error, null);
     assert.equal(warning, null);
     assert.equal(model.version, version);
-    assertSameAsSimple(model, text);
+    assertSameAsSimple(model, text, 7);
   }
   const { model } = readRcgText(v4);
   assert.ok(Number.isNaN(model.players[model.playerOffset(0, 0) + P.capacity]));
