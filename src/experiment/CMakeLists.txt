@@ -15,12 +15,14 @@ add_library(experiment
   series/progress.cpp
   series/series_settings.cpp
   series/profile_file.cpp
+  series/replay_page.cpp
   series/learning_series.cpp
   series/evaluation_series.cpp
   report/table1.cpp
   report/policy_behaviour.cpp
   report/choice_rewards.cpp
   report/figures.cpp
+  report/replay_links.cpp
   report/run_report.cpp
   ablation/ablation_variants.cpp
   ablation/ablation_run.cpp
