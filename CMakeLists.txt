@@ -21,6 +21,9 @@ option(PASSGRAD_SANITIZE "Build with ASan and UBSan" OFF)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
+# zlib (Debian's zlib1g-dev): the server writes the game log gzipped as it goes
+# (server::game_log_compression), so a series needs no gzip pass over 20 MB after every game.
+find_package(ZLIB REQUIRED)
 
 # Warnings for our own targets only; third-party headers come in as SYSTEM.
 add_library(passgrad_warnings INTERFACE)

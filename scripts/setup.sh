@@ -17,7 +17,7 @@ while [ $# -gt 0 ]; do
   shift
 done
 
-packages=(g++ cmake make libeigen3-dev libboost-dev libboost-program-options-dev libgtest-dev gnuplot-nox)
+packages=(g++ cmake make libeigen3-dev libboost-dev libboost-program-options-dev libgtest-dev gnuplot-nox zlib1g-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -19,8 +19,9 @@ add_library(server_log
   log/rcg_writer.cpp
   log/rcg_reader.cpp
   log/rcl_writer.cpp
+  log/log_output.cpp
 )
-target_link_libraries(server_log PUBLIC server_sensors common PRIVATE passgrad_warnings)
+target_link_libraries(server_log PUBLIC server_sensors common PRIVATE ZLIB::ZLIB passgrad_warnings)
 
 add_library(server_net net/udp_socket.cpp net/datagram_poller.cpp net/udp_client.cpp net/scripted_players.cpp)
 target_link_libraries(server_net PUBLIC Boost::boost Threads::Threads common PRIVATE passgrad_warnings)

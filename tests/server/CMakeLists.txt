@@ -4,7 +4,7 @@ endif()
 
 passgrad_add_test(server_log_test
   SOURCES rcg_test.cpp log_names_test.cpp
-  LIBS server_log)
+  LIBS server_log ZLIB::ZLIB)
 
 passgrad_add_test(server_sensors_test
   SOURCES message_buffer_test.cpp see_samples_test.cpp visual_sensor_test.cpp

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <zlib.h>
+
 #include "common/params/param_io.h"
 #include "server/log/rcg_reader.h"
 #include "server/log/rcg_writer.h"
@@ -100,6 +102,74 @@ TEST(RcgWriter, WritesAGameAndRenamesItWithTheScore) {
   EXPECT_EQ(log->shows[0].players[0].state, 0x9u);
   EXPECT_EQ(log->shows[0].players[1].state, 0u);
   std::filesystem::remove_all(dir);
+}
+
+// The text a reader gets out of a (possibly gzipped) file.
+std::string inflated(const std::string& path) {
+  std::string text;
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (!file) return text;
+  char buffer[4096];
+  for (int n; (n = gzread(file, buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+  gzclose(file);
+  return text;
+}
+
+std::string writeShortGame(const ServerParam& sp, WorldState world) {
+  PlayerParam pp;
+  const std::vector<PlayerType> types(18, PlayerType::fromServerParam(sp));
+  RcgWriter writer(sp, 0);
+  if (writer.open(pp, types)) return {};
+  for (int t = 1; t <= 50; ++t) {
+    world.game.play_mode = t == 1 ? PlayMode::KickOffLeft : PlayMode::PlayOn;
+    world.game.time = t;
+    world.ball.pos = Vec2(0.5 * t, -0.25 * t);
+    world.game.score = {t / 20, 0};
+    writer.recordStep(world);
+  }
+  EXPECT_EQ(writer.lastShowCycle(), 50);
+  return writer.finish(world);
+}
+
+TEST(RcgWriter, GameLogCompressionWritesTheSameTextGzipped) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pg_rcg_gz_" + std::to_string(::getpid()));
+  ServerParam sp;
+  sp.game_log_dir = dir.string();
+  sp.game_log_dated = false;
+  WorldState world;
+  world.game.team_names = {"Alpha", "Beta"};
+  for (int i = 0; i < kMaxPlayers; ++i) world.players[static_cast<std::size_t>(i)].id = PlayerId::fromIndex(i);
+  world.players[0].enabled = world.players[0].connected = true;
+  const std::string plain = writeShortGame(sp, world);
+  EXPECT_EQ(plain, dir.string() + "/Alpha_2-vs-Beta_0.rcg");
+  sp.game_log_compression = 1;
+  const std::string gzipped = writeShortGame(sp, world);
+  EXPECT_EQ(gzipped, dir.string() + "/Alpha_2-vs-Beta_0.rcg.gz");
+  std::ifstream raw(gzipped, std::ios::binary);
+  unsigned char magic[2] = {0, 0};
+  raw.read(reinterpret_cast<char*>(magic), 2);
+  EXPECT_EQ(magic[0], 0x1f);  // a gzip file
+  EXPECT_EQ(magic[1], 0x8b);
+  const std::string text = inflated(plain);
+  ASSERT_GT(text.size(), 10000u);
+  // Only the logged game_log_compression differs.
+  std::string expected = text;
+  const std::string from = "(game_log_compression 0)", to = "(game_log_compression 1)";
+  ASSERT_NE(expected.find(from), std::string::npos);
+  expected.replace(expected.find(from), from.size(), to);
+  EXPECT_TRUE(inflated(gzipped) == expected);
+  EXPECT_LT(std::filesystem::file_size(gzipped), text.size() / 3);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RcgWriter, FormatsTheTeamRecordAsTheLogHasIt) {
+  GameState g;
+  g.time = 6000;
+  g.team_names = {"Alpha", ""};
+  g.score = {3, 1};
+  MessageBuffer out;
+  formatTeamRecord(g, out);
+  EXPECT_EQ(out.view(), "(team 6000 Alpha null 3 1)");
 }
 
 }  // namespace

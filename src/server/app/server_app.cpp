@@ -340,7 +340,15 @@ void ServerApp::finish() {
   if (finalized_) return;
   finalized_ = true;
   const GameState& g = sim_.state().game;
-  if (rcg_) final_rcg_ = rcg_->finish(sim_.state());
+  if (rcg_) {
+    final_rcg_ = rcg_->finish(sim_.state());
+    // What a reader of the game log would take from its end (the cycle of the last show, the final
+    // team record), so that the experiment runner need not decompress 20 MB to learn the score.
+    buffer_.clear();
+    buffer_.put("FINAL ").putInt(rcg_->lastShowCycle()).put(' ');
+    formatTeamRecord(g, buffer_);
+    out_ << buffer_.view() << '\n';
+  }
   if (rcl_) final_rcl_ = rcl_->finish(g);
   const auto name = [&](int s) {
     const std::string& n = g.team_names[static_cast<std::size_t>(s)];

@@ -1,7 +1,5 @@
 #include "server/log/rcg_writer.h"
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 
 #include "common/params/param_io.h"
@@ -27,19 +25,16 @@ RcgWriter::RcgWriter(const ServerParam& sp, std::time_t start) : sp_(sp), start_
   naming_.fixed_name = sp.game_log_fixed_name;
   naming_.dated = sp.game_log_dated;
   naming_.date_format = sp.log_date_format;
-  naming_.suffix = ".rcg";
+  naming_.suffix = sp.game_log_compression > 0 ? ".rcg.gz" : ".rcg";
 }
 
-RcgWriter::~RcgWriter() {
-  if (file_) std::fclose(file_);
-}
+RcgWriter::~RcgWriter() = default;
 
 std::optional<std::string> RcgWriter::open(const PlayerParam& pp, const std::vector<PlayerType>& types) {
   const std::string path = naming_.runningPath();
   std::error_code ec;
   std::filesystem::create_directories(withSlash(naming_.dir), ec);  // a missing log folder is made
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_) return "cannot open game log '" + path + "': " + std::strerror(errno);
+  if (auto reason = file_.open(path, sp_.game_log_compression)) return "cannot open game log '" + path + "': " + *reason;
   const int version = sp_.game_log_version == 5 ? 5 : 6;
   writeLine(version == 5 ? "ULG5" : "ULG6");
   writeLine(serializeServerParamForLog(sp_));
@@ -49,13 +44,12 @@ std::optional<std::string> RcgWriter::open(const PlayerParam& pp, const std::vec
 }
 
 void RcgWriter::writeLine(std::string_view text) {
-  if (!file_) return;
-  std::fwrite(text.data(), 1, text.size(), file_);
-  std::fputc('\n', file_);
+  file_.write(text);
+  file_.put('\n');
 }
 
 void RcgWriter::recordStep(const WorldState& world) {
-  if (!file_) return;
+  if (!file_.isOpen()) return;
   const GameState& g = world.game;
   if (g.play_mode == PlayMode::BeforeKickOff || time_over_written_) return;
   if (g.play_mode != last_mode_) {
@@ -72,21 +66,26 @@ void RcgWriter::recordStep(const WorldState& world) {
   line_.clear();
   formatShow(frameFromWorld(world, sp_), sp_.game_log_version == 5 ? 5 : 6, line_);
   writeLine(line_.view());
+  last_show_cycle_ = g.time;
   if (g.play_mode == PlayMode::TimeOver) time_over_written_ = true;
 }
 
 // (team T LEFT RIGHT SL SR [PEN_SCORE_L PEN_MISS_L PEN_SCORE_R PEN_MISS_R]) once penalties were taken.
-void RcgWriter::writeTeamLine(const GameState& g) {
-  line_.clear();
-  line_.put("(team ").putInt(g.time);
+void formatTeamRecord(const GameState& g, MessageBuffer& out) {
+  out.put("(team ").putInt(g.time);
   for (int s = 0; s < 2; ++s) {
     const std::string& name = g.team_names[static_cast<std::size_t>(s)];
-    line_.put(' ').put(name.empty() ? std::string_view("null") : std::string_view(name));
+    out.put(' ').put(name.empty() ? std::string_view("null") : std::string_view(name));
   }
-  line_.spaceInt(g.score[0]).spaceInt(g.score[1]);
+  out.spaceInt(g.score[0]).spaceInt(g.score[1]);
   if (g.penalty_score[0] + g.penalty_score[1] + g.penalty_miss[0] + g.penalty_miss[1] > 0)
-    line_.spaceInt(g.penalty_score[0]).spaceInt(g.penalty_miss[0]).spaceInt(g.penalty_score[1]).spaceInt(g.penalty_miss[1]);
-  line_.put(')');
+    out.spaceInt(g.penalty_score[0]).spaceInt(g.penalty_miss[0]).spaceInt(g.penalty_score[1]).spaceInt(g.penalty_miss[1]);
+  out.put(')');
+}
+
+void RcgWriter::writeTeamLine(const GameState& g) {
+  line_.clear();
+  formatTeamRecord(g, line_);
   writeLine(line_.view());
 }
 
@@ -97,13 +96,12 @@ void RcgWriter::recordMessage(int time, int board, const std::string& text) {
 }
 
 std::string RcgWriter::finish(const WorldState& world) {
-  if (!file_) return {};
+  if (!file_.isOpen()) return {};
   const GameState& g = world.game;
   recordMessage(g.time, 1, "(result " + formatLocalTime("%Y%m%d%H%M", start_) + " " + teamNameScore(g) + ")");
   last_team_.reset();
   writeTeamLine(g);
-  std::fclose(file_);
-  file_ = nullptr;
+  file_.close();
   const std::string from = naming_.runningPath();
   const std::string to = naming_.finalPath(g, start_);
   if (from != to && std::rename(from.c_str(), to.c_str()) != 0) return from;
