@@ -9,6 +9,7 @@ add_library(experiment
   run/child_process.cpp
   run/interrupt.cpp
   run/port_allocator.cpp
+  run/connection_watch.cpp
   run/game_runner.cpp
   util/files.cpp
   results/merge.cpp
@@ -25,7 +26,7 @@ add_library(experiment
   cli/run_commands.cpp
 )
 target_include_directories(experiment PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(experiment PUBLIC common Threads::Threads Boost::program_options PRIVATE passgrad_warnings)
+target_link_libraries(experiment PUBLIC common Threads::Threads Boost::program_options PRIVATE ZLIB::ZLIB passgrad_warnings)
 
 # The executable has the library's name too; its file is build/bin/experiment.
 add_executable(experiment_main main.cpp)

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <string>
 #include <thread>
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   const std::string init = "(init " + options.at("--team") + " (version 19))";
   ::sendto(fd, init.data(), init.size(), 0, reinterpret_cast<sockaddr*>(&address), sizeof address);
+  // The runner starts the next player once this one says so (the real player: after the init reply).
+  std::cerr << "player: connected as L " << unum << std::endl;
 
   if (options["--policy"] == "learn" && unum >= 6 && unum <= 9) {
     const std::filesystem::path dir = options.at("--weights");

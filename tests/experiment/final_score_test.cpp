@@ -4,6 +4,8 @@
 #include <fstream>
 #include <thread>
 
+#include <zlib.h>
+
 #include "experiment/logs/final_score.h"
 #include "temp_dir.h"
 
@@ -66,6 +68,45 @@ TEST(FinalScore, ResultLine) {
   EXPECT_EQ(score->right_team, "Beta");
   EXPECT_FALSE(findResultLine("RESULT Alpha one 2 Beta\n"));
   EXPECT_FALSE(findResultLine(""));
+}
+
+TEST(FinalScore, FinalLineOfOurServer) {
+  const auto score = findFinalLine("soccer_server: players on ...\nFINAL 6000 (team 6000 Alpha Beta 2 1)\n"
+                                   "RESULT Alpha 2 1 Beta\n");
+  ASSERT_TRUE(score);
+  EXPECT_EQ(score->left_team, "Alpha");
+  EXPECT_EQ(score->right_team, "Beta");
+  EXPECT_EQ(score->left_score, 2);
+  EXPECT_EQ(score->right_score, 1);
+  EXPECT_EQ(score->cycle, 6000);
+  // The cycle is the later of the last show and the team record, as readFinalScoreFromRcg takes it.
+  EXPECT_EQ(findFinalLine("FINAL 6001 (team 6000 A B 0 0)\n")->cycle, 6001);
+  EXPECT_FALSE(findFinalLine("FINAL x (team 6000 A B 0 0)\n"));
+  EXPECT_FALSE(findFinalLine("FINAL 6000 (team 6000 A B 0)\n"));
+  EXPECT_FALSE(findFinalLine("RESULT Alpha 2 1 Beta\n"));
+}
+
+TEST(FinalScore, ReadsAGzippedGameLog) {
+  const TempDir dir;
+  const auto rcg = dir.path() / "A_2-vs-B_1.rcg.gz";
+  gzFile file = gzopen(rcg.c_str(), "wb1");
+  ASSERT_TRUE(file);
+  std::string text = "ULG6\n(team 1 A B 0 0)\n";
+  // Longer than one read block of the reader, and a line that spans two blocks.
+  for (int t = 1; t <= 3000; ++t) text += "(show " + std::to_string(t) + " ((b) 0 0 0 0)" + std::string(100, ' ') + ")\n";
+  text += "(team 3000 A B 2 1)";  // no newline at the end
+  gzwrite(file, text.data(), static_cast<unsigned>(text.size()));
+  gzclose(file);
+  const auto score = readFinalScoreFromRcg(rcg);
+  ASSERT_TRUE(score);
+  EXPECT_EQ(score->left_score, 2);
+  EXPECT_EQ(score->right_score, 1);
+  EXPECT_EQ(score->cycle, 3000);
+  const auto found = findGameLog(dir.path());
+  ASSERT_TRUE(found);
+  EXPECT_EQ(found->filename(), "A_2-vs-B_1.rcg.gz");
+  std::ofstream(dir.path() / "incomplete.rcg.gz") << "";
+  EXPECT_EQ(findGameLog(dir.path())->filename(), "A_2-vs-B_1.rcg.gz");
 }
 
 TEST(FinalScore, FindsTheFinishedGameLog) {

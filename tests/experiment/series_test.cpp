@@ -9,6 +9,7 @@
 #include "experiment/logs/episode_log.h"
 #include "experiment/results/results_file.h"
 #include "experiment/run/child_process.h"
+#include "experiment/run/connection_watch.h"
 #include "experiment/run/game_runner.h"
 #include "experiment/series/evaluation_series.h"
 #include "experiment/report/policy_behaviour.h"
@@ -20,9 +21,6 @@ namespace pg::experiment {
 namespace fs = std::filesystem;
 namespace {
 
-// The stand-in server does not care about connection order, so the games start without pauses.
-const StartPacing kQuickStart{std::chrono::milliseconds(5), std::chrono::milliseconds(2), std::chrono::milliseconds(5)};
-
 GameSettings fakeSettings(const fs::path& root) {
   GameSettings s;
   s.server = EXPERIMENT_FAKE_SERVER;
@@ -30,7 +28,6 @@ GameSettings fakeSettings(const fs::path& root) {
   s.working_dir = root;
   s.half_time = 10.0;
   s.timeout = std::chrono::seconds(20);
-  s.pacing = kQuickStart;
   return s;
 }
 
@@ -44,7 +41,6 @@ GameSpec fakeGame(const fs::path& dir, std::uint64_t seed) {
   spec.seed = seed;
   spec.out_dir = dir / "game";
   spec.timeout = std::chrono::seconds(20);
-  spec.pacing = kQuickStart;
   return spec;
 }
 
@@ -126,6 +122,55 @@ TEST(ChildProcess, StopsTheWholeGroupAndReportsMissingPrograms) {
   EXPECT_EQ(liveProcessesInGroup(sleeper.pid()), 0);  // no process of the group is left running
   EXPECT_THROW(ChildProcess(LaunchSpec{dir.path() / "missing", {}, dir.path() / "out.log", {}, {}}),
                std::runtime_error);
+}
+
+TEST(ChildProcess, WaitForAnyExitWakesWhenAChildEnds) {
+  const TempDir dir;
+  ChildProcess quick(LaunchSpec{"/bin/sh", {"-c", "sleep 0.2"}, dir.path() / "out.log", {}, {}});
+  ChildProcess slow(LaunchSpec{"/bin/sh", {"-c", "sleep 30"}, dir.path() / "out.log", {}, {}});
+  const auto start = std::chrono::steady_clock::now();
+  while (quick.running() && std::chrono::steady_clock::now() - start < std::chrono::seconds(20))
+    waitForAnyExit({&quick, &slow}, std::chrono::seconds(20));
+  EXPECT_FALSE(quick.running());
+  EXPECT_EQ(quick.exitCode(), 0);
+  EXPECT_TRUE(slow.running());
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(15));  // woken, not timed out
+  slow.stop(std::chrono::milliseconds(200));
+  waitForAnyExit({&quick, &slow}, std::chrono::seconds(20));  // nobody left: returns at once
+}
+
+TEST(ConnectionWatch, CountsTheConnectedLinesAsTheyAreAppended) {
+  const TempDir dir;
+  const fs::path log = dir.path() / "players.log";
+  ConnectionWatch watch(log);
+  EXPECT_TRUE(fs::exists(log));
+  EXPECT_EQ(watch.connected(), 0);
+  std::ofstream out(log, std::ios::app);
+  out << "player: seed 5\nplayer: connected as L 1\nplayer: conn" << std::flush;
+  EXPECT_EQ(watch.connected(), 1);
+  out << "ected as L 2\nplayer: connected as L 3\n" << std::flush;  // a line split over two reads
+  EXPECT_EQ(watch.connected(), 3);
+  EXPECT_EQ(watch.connected(), 3);
+  // A player that connects later wakes the wait; one that exits without connecting ends it.
+  ChildProcess late(LaunchSpec{"/bin/sh", {"-c", "sleep 0.2; echo 'player: connected as L 4'"}, log, {}, {}});
+  EXPECT_TRUE(watch.waitFor(4, late, std::chrono::seconds(20)));
+  ChildProcess failing(LaunchSpec{"/bin/sh", {"-c", "echo 'player: no init reply'; exit 1"}, log, {}, {}});
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(watch.waitFor(5, failing, std::chrono::seconds(20)));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(15));
+  EXPECT_EQ(watch.connected(), 4);
+}
+
+TEST(PlayGame, StartsEachPlayerOnceTheOneBeforeHasConnected) {
+  const TempDir dir;
+  PortAllocator ports(defaultFirstPort(), 60000);
+  playGame(fakeGame(dir.path(), 7), ports, [] { return false; });
+  // The stand-in prints its number (from its seed) once its init is sent: in start order, goalie first.
+  for (const char* team : {"left_players.log", "right_players.log"}) {
+    std::string expected;
+    for (int unum = 1; unum <= 11; ++unum) expected += "player: connected as L " + std::to_string(unum) + "\n";
+    EXPECT_EQ(readTextFile(dir.path() / "game" / team), expected) << team;
+  }
 }
 
 TEST(PlayGame, ReadsTheScoreFromTheGameLog) {

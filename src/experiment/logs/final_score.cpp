@@ -1,8 +1,9 @@
 #include "experiment/logs/final_score.h"
 
+#include <zlib.h>
+
 #include <charconv>
-#include <fstream>
-#include <sstream>
+#include <string>
 #include <vector>
 
 namespace pg::experiment {
@@ -36,6 +37,51 @@ int showCycle(std::string_view line) {
   return error == std::errc() && end != line.data() ? cycle : -1;
 }
 
+// The lines of a game log, plain or gzipped, read in large blocks (a full game's log is 20 MB).
+class GameLogLines {
+ public:
+  explicit GameLogLines(const std::filesystem::path& path) : file_(gzopen(path.c_str(), "rb")) {
+    if (file_) gzbuffer(file_, 1 << 17);
+  }
+  ~GameLogLines() {
+    if (file_) gzclose(file_);
+  }
+  GameLogLines(const GameLogLines&) = delete;
+  GameLogLines& operator=(const GameLogLines&) = delete;
+
+  // The next line without its '\n'; valid until the next call. False at the end (or on an error).
+  bool next(std::string_view& line) {
+    for (;;) {
+      const auto newline = data_.find('\n', begin_);
+      if (newline != std::string::npos) {
+        line = std::string_view(data_).substr(begin_, newline - begin_);
+        begin_ = newline + 1;
+        return true;
+      }
+      if (!file_ || at_end_) {
+        if (begin_ >= data_.size()) return false;
+        line = std::string_view(data_).substr(begin_);  // a last line without '\n'
+        begin_ = data_.size();
+        return true;
+      }
+      data_.erase(0, begin_);
+      begin_ = 0;
+      const std::size_t old_size = data_.size();
+      data_.resize(old_size + kBlock);
+      const int n = gzread(file_, data_.data() + old_size, kBlock);
+      data_.resize(old_size + static_cast<std::size_t>(n > 0 ? n : 0));
+      at_end_ = n <= 0;
+    }
+  }
+
+ private:
+  static constexpr unsigned kBlock = 1 << 18;
+  gzFile file_;
+  std::string data_;
+  std::size_t begin_ = 0;
+  bool at_end_ = false;
+};
+
 }  // namespace
 
 std::optional<FinalScore> parseTeamRecord(std::string_view line) {
@@ -52,19 +98,44 @@ std::optional<FinalScore> parseTeamRecord(std::string_view line) {
 }
 
 std::optional<FinalScore> readFinalScoreFromRcg(const std::filesystem::path& rcg) {
-  std::ifstream in(rcg, std::ios::binary);
-  std::string line;
-  if (!in || !std::getline(in, line) || line.rfind("ULG", 0) != 0) return std::nullopt;
+  // zlib reads a plain file as it is, so one reader serves .rcg and .rcg.gz.
+  GameLogLines lines(rcg);
+  std::string_view line;
+  if (!lines.next(line) || line.substr(0, 3) != "ULG") return std::nullopt;
   std::optional<FinalScore> last;
   int last_show = -1;
-  while (std::getline(in, line)) {
-    if (line.rfind("(team ", 0) == 0) {
+  while (lines.next(line)) {
+    if (line.substr(0, 6) == "(team ") {
       if (auto score = parseTeamRecord(line)) last = std::move(score);
     } else if (const int cycle = showCycle(line); cycle >= 0) {
       last_show = cycle;
     }
   }
   if (last && last_show > last->cycle) last->cycle = last_show;
+  return last;
+}
+
+std::optional<FinalScore> findFinalLine(std::string_view output) {
+  constexpr std::string_view prefix = "FINAL ";
+  std::optional<FinalScore> last;
+  std::size_t start = 0;
+  while (start < output.size()) {
+    std::size_t end = output.find('\n', start);
+    if (end == std::string_view::npos) end = output.size();
+    std::string_view line = output.substr(start, end - start);
+    start = end + 1;
+    if (line.substr(0, prefix.size()) != prefix) continue;
+    line.remove_prefix(prefix.size());
+    const std::size_t space = line.find(' ');
+    int show_cycle = 0;
+    if (space == std::string_view::npos) continue;
+    const auto [at, error] = std::from_chars(line.data(), line.data() + space, show_cycle);
+    if (error != std::errc() || at != line.data() + space) continue;
+    auto score = parseTeamRecord(line.substr(space + 1));
+    if (!score) continue;
+    if (show_cycle > score->cycle) score->cycle = show_cycle;
+    last = std::move(score);
+  }
   return last;
 }
 
@@ -93,7 +164,9 @@ std::optional<std::filesystem::path> findGameLog(const std::filesystem::path& di
   std::filesystem::file_time_type newest_time{};
   for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
     const auto& path = entry.path();
-    if (path.extension() != ".rcg" || path.filename() == "incomplete.rcg") continue;
+    const std::string name = path.filename().string();
+    const bool plain = path.extension() == ".rcg", gzipped = name.ends_with(".rcg.gz");
+    if ((!plain && !gzipped) || name.starts_with("incomplete.")) continue;
     const auto time = entry.last_write_time(error);
     if (!newest || time > newest_time) {
       newest = path;

@@ -1,11 +1,14 @@
 #include "experiment/run/child_process.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -73,6 +76,19 @@ PreparedExec prepare(const LaunchSpec& spec) {
   ::_exit(127);
 }
 
+// A pidfd for `pid` (Linux 5.3+), -1 where there is none.
+int openExitFd(pid_t pid) {
+#ifdef SYS_pidfd_open
+  const long fd = ::syscall(SYS_pidfd_open, pid, 0);
+  if (fd < 0) return -1;
+  ::fcntl(static_cast<int>(fd), F_SETFD, FD_CLOEXEC);  // pidfds are close-on-exec already; be sure
+  return static_cast<int>(fd);
+#else
+  (void)pid;
+  return -1;
+#endif
+}
+
 }  // namespace
 
 ChildProcess::ChildProcess(const LaunchSpec& spec) {
@@ -108,14 +124,23 @@ ChildProcess::ChildProcess(const LaunchSpec& spec) {
     pid_ = -1;
     throw std::runtime_error("cannot run " + spec.program.string() + ": " + std::strerror(exec_error));
   }
+  exit_fd_ = openExitFd(pid_);
 }
 
-ChildProcess::ChildProcess(ChildProcess&& other) noexcept : pid_(other.pid_), exit_code_(other.exit_code_) {
+ChildProcess::ChildProcess(ChildProcess&& other) noexcept
+    : pid_(other.pid_), exit_fd_(other.exit_fd_), exit_code_(other.exit_code_) {
   other.pid_ = -1;
+  other.exit_fd_ = -1;
 }
 
 ChildProcess::~ChildProcess() {
   if (pid_ > 0 && running()) stop(std::chrono::milliseconds(500));
+  closeExitFd();
+}
+
+void ChildProcess::closeExitFd() {
+  if (exit_fd_ >= 0) ::close(exit_fd_);
+  exit_fd_ = -1;
 }
 
 bool ChildProcess::running() {
@@ -139,7 +164,7 @@ void ChildProcess::stop(std::chrono::milliseconds grace) {
     signalGroup(SIGTERM);
     const auto deadline = std::chrono::steady_clock::now() + grace;
     while (running() && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      waitForAnyExit({this}, std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
   }
   // The group may hold grandchildren even after the leader exited.
   signalGroup(SIGKILL);
@@ -158,9 +183,31 @@ void stopAll(std::vector<ChildProcess>& children, std::chrono::milliseconds grac
     for (auto& child : children) any = child.running() || any;
     return any;
   };
-  while (anyRunning() && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (anyRunning() && std::chrono::steady_clock::now() < deadline) {
+    std::vector<ChildProcess*> all;
+    for (auto& child : children) all.push_back(&child);
+    waitForAnyExit(all, std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
+  }
   for (auto& child : children) child.stop(std::chrono::milliseconds(0));
+}
+
+void waitForAnyExit(std::vector<ChildProcess*> children, std::chrono::milliseconds timeout) {
+  std::vector<pollfd> fds;
+  bool without_fd = false;
+  for (ChildProcess* child : children) {
+    if (!child->running()) continue;
+    if (child->exitFd() < 0) without_fd = true;
+    else fds.push_back(pollfd{child->exitFd(), POLLIN, 0});
+  }
+  const auto wait = std::max(std::chrono::milliseconds(0), timeout);
+  if (without_fd) {
+    // No pidfd (an old kernel): look again soon.
+    std::this_thread::sleep_for(std::min(wait, std::chrono::milliseconds(5)));
+    return;
+  }
+  if (fds.empty()) return;  // nobody left to wait for
+  // EINTR (a signal: Ctrl-C, SIGTERM) simply returns; the caller looks at its stop flag.
+  ::poll(fds.data(), fds.size(), static_cast<int>(std::min<long long>(wait.count(), 1 << 30)));
 }
 
 }  // namespace pg::experiment

@@ -31,6 +31,9 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   pid_t pid() const { return pid_; }
+  // A descriptor that poll() reports readable once the child has exited (pidfd); -1 where the kernel
+  // has none, then waitForAnyExit() falls back to short sleeps.
+  int exitFd() const { return exit_fd_; }
   // Non-blocking: reaps the child if it has exited.
   bool running();
   // Exit code (128 + signal when killed); nullopt while running.
@@ -40,9 +43,16 @@ class ChildProcess {
   void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(2000));
 
  private:
+  void closeExitFd();
+
   pid_t pid_ = -1;
+  int exit_fd_ = -1;
   std::optional<int> exit_code_;
 };
+
+// Blocks until one of `children` that is still running exits, or until `timeout` has passed, or a
+// signal arrives: no polling interval, so the end of a game is noticed at once.
+void waitForAnyExit(std::vector<ChildProcess*> children, std::chrono::milliseconds timeout);
 
 // Stops many children at once: SIGTERM to every group, one shared grace period, then SIGKILL.
 void stopAll(std::vector<ChildProcess>& children, std::chrono::milliseconds grace);

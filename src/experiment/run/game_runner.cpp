@@ -1,9 +1,9 @@
 #include "experiment/run/game_runner.h"
 
 #include <sstream>
-#include <thread>
 
 #include "experiment/run/child_process.h"
+#include "experiment/run/connection_watch.h"
 #include "experiment/util/files.h"
 
 namespace pg::experiment {
@@ -14,7 +14,10 @@ using std::chrono::milliseconds;
 
 constexpr int kPlayersPerTeam = 11;
 constexpr milliseconds kServerStartLimit{10000};
-constexpr milliseconds kPollInterval{100};
+// How often the waits for the end look at the stop flag and the clock; an exit wakes them at once.
+constexpr milliseconds kStopCheckInterval{100};
+// The server binds its ports a few milliseconds after it starts; look this often until it has.
+constexpr milliseconds kPortCheckInterval{1};
 // Players save their weights when the game ends; give them time to do so before stopping them.
 constexpr milliseconds kPlayerExitGrace{15000};
 // A server left alone with no player (all crashed) cannot finish a game in synch mode.
@@ -43,7 +46,6 @@ class Game {
     deadline_ = started + effectiveTimeout(spec_);
     startServer();
     startTeam(spec_.left, false, spec_.out_dir / "left_players.log");
-    pause(spec_.pacing.between_teams);
     startTeam(spec_.right, true, spec_.out_dir / "right_players.log");
     waitForServer();
     GameOutcome outcome;
@@ -67,14 +69,6 @@ class Game {
       throw GameError("timeout: the game did not end within " + std::to_string(effectiveTimeout(spec_).count()) + " s");
   }
 
-  void pause(milliseconds duration) {
-    const auto until = Clock::now() + duration;
-    while (Clock::now() < until) {
-      checkStop();
-      std::this_thread::sleep_for(std::min(milliseconds(20), duration));
-    }
-  }
-
   void startServer() {
     LaunchSpec launch{spec_.server, serverArguments(spec_, ports_), spec_.out_dir / "server.log", {}, spec_.working_dir};
     // A real rcssserver creates its configuration files in RCSS_CONF_DIR: keep them out of $HOME.
@@ -90,15 +84,25 @@ class Game {
         throw GameError("the server exited at start-up (code " + std::to_string(server_->exitCode().value_or(-1)) +
                         "), see " + (spec_.out_dir / "server.log").string());
       if (Clock::now() > limit) throw GameError("the server did not open its port within 10 s");
-      pause(milliseconds(20));
+      checkStop();
+      waitForAnyExit({&*server_}, kPortCheckInterval);
     }
   }
 
+  // One player after another, each once the one before has its number: the order of the numbers is
+  // the order of the start, without pauses longer than a player needs to connect.
   void startTeam(const TeamSetup& team, bool right_team, const std::filesystem::path& log) {
+    ConnectionWatch watch(log);
+    const int before = watch.connected();
     for (int index = 0; index < kPlayersPerTeam; ++index) {
       const auto args = playerArguments(team, ports_.playerPort(), index, playerSeed(spec_.seed, right_team, index));
       players_.emplace_back(LaunchSpec{spec_.player, args, log, {}, spec_.working_dir});
-      pause(index == 0 ? spec_.pacing.after_goalie : spec_.pacing.between_players);
+      const auto limit = Clock::now() + spec_.pacing.connect_limit;
+      while (!watch.waitFor(before + index + 1, players_.back(), milliseconds(200))) {
+        checkStop();
+        if (!players_.back().running() || Clock::now() >= limit) break;  // the game goes on without it
+      }
+      checkStop();
     }
   }
 
@@ -117,15 +121,17 @@ class Game {
         if (Clock::now() - *players_gone_since > kNoPlayersLimit)
           throw GameError("every player exited but the server kept running");
       }
-      std::this_thread::sleep_for(kPollInterval);
+      waitForAnyExit({&*server_}, kStopCheckInterval);
     }
   }
 
   int stopPlayers() {
     const auto limit = Clock::now() + kPlayerExitGrace;
+    std::vector<ChildProcess*> players;
+    for (auto& p : players_) players.push_back(&p);
     while (anyPlayerRunning() && Clock::now() < limit) {
       if (should_stop_ && should_stop_()) break;
-      std::this_thread::sleep_for(kPollInterval);
+      waitForAnyExit(players, std::min(kStopCheckInterval, std::chrono::duration_cast<milliseconds>(limit - Clock::now())));
     }
     int killed = 0;
     for (auto& p : players_) killed += p.running() ? 1 : 0;
@@ -135,14 +141,21 @@ class Game {
 
   void readScore(GameOutcome& outcome) {
     outcome.rcg = findGameLog(spec_.out_dir);
+    const std::string server_output = readTextFile(spec_.out_dir / "server.log");
     if (outcome.rcg) {
+      // Our server prints the end of its game log; a full game's log is 20 MB to decompress otherwise.
+      if (auto score = findFinalLine(server_output)) {
+        outcome.score = *score;
+        outcome.score_source = "rcg (the server's FINAL line)";
+        return;
+      }
       if (auto score = readFinalScoreFromRcg(*outcome.rcg)) {
         outcome.score = *score;
         outcome.score_source = "rcg";
         return;
       }
     }
-    if (auto score = findResultLine(readTextFile(spec_.out_dir / "server.log"))) {
+    if (auto score = findResultLine(server_output)) {
       outcome.score = *score;
       outcome.score_source = "RESULT line";
       return;
@@ -178,6 +191,9 @@ std::vector<std::string> serverArguments(const GameSpec& spec, const PortLease& 
       "server::text_log_dir=" + dir,
       "player::random_seed=" + std::to_string(spec.seed),
   };
+  if (!spec.text_log) args.push_back("server::text_logging=" + boolText(false));
+  if (spec.game_log_compression > 0)
+    args.push_back("server::game_log_compression=" + std::to_string(spec.game_log_compression));
   if (spec.half_time) args.push_back("server::half_time=" + number(*spec.half_time));
   if (isOwnServer(spec.server)) {
     args.push_back("--seed");

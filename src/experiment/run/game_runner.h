@@ -28,11 +28,11 @@ struct TeamSetup {
 };
 
 // The server hands out uniform numbers in connection order, and the first team to connect plays on
-// the left: the goalie must be in before its team mates, the left team before the right one.
+// the left: the goalie must be in before its team mates, the left team before the right one. So each
+// player is started once the one before it has its number (it printed "connected as"); a player that
+// has not connected within `connect_limit` is given up on and the next one started.
 struct StartPacing {
-  std::chrono::milliseconds after_goalie{400};
-  std::chrono::milliseconds between_players{40};
-  std::chrono::milliseconds between_teams{400};
+  std::chrono::milliseconds connect_limit{10000};
 };
 
 struct GameSpec {
@@ -47,6 +47,11 @@ struct GameSpec {
   std::chrono::seconds timeout{0};     // 0: derived from half_time
   std::vector<std::string> extra_server_args;
   StartPacing pacing;
+  // server::game_log_compression: the server writes the .rcg gzipped as it goes (FILE.rcg.gz); 0 = a
+  // plain .rcg.
+  int game_log_compression = 0;
+  // server::text_logging: the .rcl of every command (series games delete it unless asked to keep it).
+  bool text_log = true;
 };
 
 struct GameOutcome {

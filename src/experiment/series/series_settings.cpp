@@ -33,6 +33,10 @@ GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, 
   spec.timeout = settings.timeout;
   spec.extra_server_args = settings.server_args;
   spec.pacing = settings.pacing;
+  // The server gzips the .rcg as it writes it: no pass over 20 MB after the game (tidyGameFolder
+  // still gzips a plain .rcg, e.g. from a server without zlib). Level 1: see kSeriesLogCompression.
+  spec.game_log_compression = settings.gzip_game_logs ? kSeriesLogCompression : 0;
+  spec.text_log = settings.keep_text_logs;  // an .rcl that is deleted after the game is not written
   return spec;
 }
 

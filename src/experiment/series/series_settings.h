@@ -26,6 +26,11 @@ struct GameSettings {
   StartPacing pacing;
 };
 
+// zlib level of the series' game logs, written by the server as it goes. Measured on a full game's
+// 21.6 MB .rcg (2026-12-17): level 1 makes 5.8 MB in 0.17 s of CPU, level 6 (gzip's default) 4.4 MB
+// in 0.73 s; the CPU is spent by the server during the game, so the cheapest level wins.
+inline constexpr int kSeriesLogCompression = 1;
+
 // Team names of the series (1-15 characters, as the player requires).
 inline constexpr const char* kLearningTeam = "PGLearn";
 inline constexpr const char* kEvaluatedTeam = "PGEval";
