@@ -1,0 +1,117 @@
+// A seeded series plays the same games as the build that wrote tests/data/series_digests.txt: the
+// same (show ...) records in every game log and the same decision logs, episode logs and weights.
+// Changes that only make the runner, the server or the logs faster must keep it passing; a change
+// meant to alter play writes the file again:
+//   PASSGRAD_SERIES_DIGESTS_OUT=tests/data/series_digests.txt build/tests/experiment_test \
+//     --gtest_filter='SeriesRepeat.*'
+// (PASSGRAD_E2E_BIN_DIR=OTHER/build/bin plays the series with another build's experiment, server and
+// player, e.g. the previous main, to write or check the file with it.)
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "experiment/util/files.h"
+#include "temp_dir.h"
+
+namespace pg::experiment {
+namespace fs = std::filesystem;
+namespace {
+
+// FNV-1a, 64 bits: enough to tell two files apart, and the same on every machine.
+std::uint64_t fnv1a(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+std::string hex(std::uint64_t value) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+  return text;
+}
+
+// A game log's text, plain or gzipped (zlib reads both).
+std::string readGameLog(const fs::path& path) {
+  std::string text;
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (!file) return text;
+  char buffer[1 << 16];
+  for (int n; (n = gzread(file, buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+  gzclose(file);
+  return text;
+}
+
+std::string showRecords(const std::string& log) {
+  std::istringstream in(log);
+  std::string shows;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("(show ", 0) == 0) shows += line + "\n";
+  return shows;
+}
+
+// "NAME DIGEST" lines: per game the show records, per learner file its content.
+std::map<std::string, std::string> digests(const fs::path& out) {
+  std::map<std::string, std::string> d;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(out)) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& path : files) {
+    const std::string name = fs::relative(path, out).string();
+    const std::string file = path.filename().string();
+    if (file.find(".rcg") != std::string::npos && file.rfind("incomplete", 0) != 0) {
+      const std::string shows = showRecords(readGameLog(path));
+      d[fs::relative(path.parent_path(), out).string() + "/shows"] =
+          hex(fnv1a(shows)) + " " + std::to_string(std::count(shows.begin(), shows.end(), '\n'));
+    } else if ((path.parent_path().filename() == "decisions" || path.parent_path().filename() == "episodes") &&
+               path.extension() == ".csv") {
+      d[name] = hex(fnv1a(readTextFile(path)));
+    } else if (path.extension() == ".weights" && path.parent_path().filename() == "weights") {
+      d[name] = hex(fnv1a(readTextFile(path)));
+    }
+  }
+  return d;
+}
+
+int run(const std::string& command) {
+  const int status = std::system((command + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(SeriesRepeat, ASeededSeriesPlaysTheGamesOfTheDigestFile) {
+  const char* override_dir = std::getenv("PASSGRAD_E2E_BIN_DIR");
+  const fs::path bin = override_dir ? fs::path(override_dir) : fs::path(PASSGRAD_BIN_DIR);
+  for (const char* program : {"experiment", "soccer_server", "player"})
+    if (!fs::exists(bin / program)) GTEST_SKIP() << (bin / program).string() << " is not built";
+  const TempDir dir;
+  const std::string experiment = (bin / "experiment").string();
+  // Two evaluation games (both sides) and one learning game, 600 cycles each.
+  ASSERT_EQ(run(experiment + " evaluate --weights none --games 2 --half-time 30 --seed 7 --out " +
+                (dir.path() / "eval").string()), 0);
+  ASSERT_EQ(run(experiment + " learn --games 1 --half-time 30 --seed 7 --out " + (dir.path() / "learn").string()), 0);
+
+  std::string text;
+  for (const auto& [name, digest] : digests(dir.path())) text += name + ' ' + digest + '\n';
+  if (const char* out = std::getenv("PASSGRAD_SERIES_DIGESTS_OUT")) {
+    writeFileAtomically(out, text);
+    GTEST_SKIP() << "wrote " << out;
+  }
+  const std::string expected = readTextFile(fs::path(PASSGRAD_TEST_DATA_DIR) / "series_digests.txt");
+  ASSERT_FALSE(expected.empty()) << "tests/data/series_digests.txt is missing";
+  // Three game logs and the learners' files: not an empty comparison.
+  EXPECT_GE(std::count(expected.begin(), expected.end(), '\n'), 3 + 4 + 4);
+  EXPECT_EQ(text, expected) << "the series played differently (game logs' show records or learner files)";
+}
+
+}  // namespace
+}  // namespace pg::experiment
