@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   const std::string init = "(init " + options.at("--team") + " (version 19))";
   ::sendto(fd, init.data(), init.size(), 0, reinterpret_cast<sockaddr*>(&address), sizeof address);
+  // --fake-silent-unum N: player N ends at once without saying it connected (a player that fails).
+  if (options.count("--fake-silent-unum") && std::stoi(options["--fake-silent-unum"]) == unum) return 1;
   // The runner starts the next player once this one says so (the real player: after the init reply).
   std::cerr << "player: connected as L " << unum << std::endl;
 

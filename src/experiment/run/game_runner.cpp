@@ -93,12 +93,13 @@ class Game {
   // the order of the start, without pauses longer than a player needs to connect.
   void startTeam(const TeamSetup& team, bool right_team, const std::filesystem::path& log) {
     ConnectionWatch watch(log);
-    const int before = watch.connected();
     for (int index = 0; index < kPlayersPerTeam; ++index) {
+      // Counted afresh for each player: one that never connected does not hold up the others.
+      const int target = watch.connected() + 1;
       const auto args = playerArguments(team, ports_.playerPort(), index, playerSeed(spec_.seed, right_team, index));
       players_.emplace_back(LaunchSpec{spec_.player, args, log, {}, spec_.working_dir});
       const auto limit = Clock::now() + spec_.pacing.connect_limit;
-      while (!watch.waitFor(before + index + 1, players_.back(), milliseconds(200))) {
+      while (!watch.waitFor(target, players_.back(), milliseconds(200))) {
         checkStop();
         if (!players_.back().running() || Clock::now() >= limit) break;  // the game goes on without it
       }
