@@ -81,7 +81,8 @@ struct ShortGame {
   std::string shows;  // the (show ...) records of the game log
 };
 
-// A 200-cycle synch game of two teams of `player`s, the players started `gap` apart.
+// A 200-cycle synch game of two teams of `player`s, each player started `gap` after the one before
+// has connected.
 ShortGame playShortGame(const fs::path& dir, std::chrono::milliseconds gap) {
   const fs::path bin = PASSGRAD_BIN_DIR;
   const fs::path root = PASSGRAD_SOURCE_DIR;
@@ -110,7 +111,13 @@ ShortGame playShortGame(const fs::path& dir, std::chrono::milliseconds gap) {
                                     "--learning-conf", (root / "conf/learning.conf").string(),
                                     "--server-timeout", "5"};
       if (unum == 1) args.push_back("--goalie");
-      players.push_back(spawn(args, dir / (team + "-" + std::to_string(unum) + ".out")));
+      const fs::path output = dir / (team + "-" + std::to_string(unum) + ".out");
+      players.push_back(spawn(args, output));
+      // The numbers follow the connection order: on a loaded machine a fixed gap alone may let a later
+      // player connect first (the goalie then gets another number), so wait for "connected as" too.
+      const auto limit = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (readFile(output).find("connected as") == std::string::npos && std::chrono::steady_clock::now() < limit)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
       std::this_thread::sleep_for(gap);
     }
   }

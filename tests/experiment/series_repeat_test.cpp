@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "experiment/util/files.h"
-#include "temp_dir.h"
+#include <unistd.h>
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
@@ -93,7 +93,13 @@ TEST(SeriesRepeat, ASeededSeriesPlaysTheGamesOfTheDigestFile) {
   const fs::path bin = override_dir ? fs::path(override_dir) : fs::path(PASSGRAD_BIN_DIR);
   for (const char* program : {"experiment", "soccer_server", "player"})
     if (!fs::exists(bin / program)) GTEST_SKIP() << (bin / program).string() << " is not built";
-  const TempDir dir;
+  // Kept when the test fails, for a look at the games.
+  const fs::path out = fs::temp_directory_path() / ("series-repeat-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  struct Folder {
+    fs::path p;
+    const fs::path& path() const { return p; }
+  } dir{out};
   const std::string experiment = (bin / "experiment").string();
   // Two evaluation games (both sides) and one learning game, 600 cycles each.
   ASSERT_EQ(run(experiment + " evaluate --weights none --games 2 --half-time 30 --seed 7 --out " +
@@ -102,15 +108,24 @@ TEST(SeriesRepeat, ASeededSeriesPlaysTheGamesOfTheDigestFile) {
 
   std::string text;
   for (const auto& [name, digest] : digests(dir.path())) text += name + ' ' + digest + '\n';
-  if (const char* out = std::getenv("PASSGRAD_SERIES_DIGESTS_OUT")) {
-    writeFileAtomically(out, text);
-    GTEST_SKIP() << "wrote " << out;
+  if (const char* digest_file = std::getenv("PASSGRAD_SERIES_DIGESTS_OUT")) {
+    writeFileAtomically(digest_file, text);
+    fs::remove_all(out);
+    GTEST_SKIP() << "wrote " << digest_file;
   }
   const std::string expected = readTextFile(fs::path(PASSGRAD_TEST_DATA_DIR) / "series_digests.txt");
   ASSERT_FALSE(expected.empty()) << "tests/data/series_digests.txt is missing";
   // Three game logs and the learners' files: not an empty comparison.
   EXPECT_GE(std::count(expected.begin(), expected.end(), '\n'), 3 + 4 + 4);
-  EXPECT_EQ(text, expected) << "the series played differently (game logs' show records or learner files)";
+  // A synch server steps without a player that has not answered within 1250 ms: on a machine loaded
+  // that much the game may differ without any fault in the code; say so when it happened.
+  std::string missed;
+  for (const auto& entry : fs::recursive_directory_iterator(out))
+    if (entry.path().filename() == "server.log" && readTextFile(entry.path()).find("missed a cycle") != std::string::npos)
+      missed += " " + entry.path().string();
+  EXPECT_EQ(text, expected) << "the series played differently (game logs' show records or learner files), see "
+                            << out << (missed.empty() ? "; no cycle was missed" : "; cycles were missed in" + missed);
+  if (!HasFailure()) fs::remove_all(out);
 }
 
 }  // namespace
