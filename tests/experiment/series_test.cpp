@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "experiment/logs/episode_log.h"
 #include "experiment/results/results_file.h"
@@ -119,7 +120,12 @@ TEST(ChildProcess, StopsTheWholeGroupAndReportsMissingPrograms) {
   EXPECT_GE(liveProcessesInGroup(sleeper.pid()), 1);
   sleeper.stop(std::chrono::milliseconds(200));
   EXPECT_FALSE(sleeper.running());
-  EXPECT_EQ(liveProcessesInGroup(sleeper.pid()), 0);  // no process of the group is left running
+  // No process of the group is left running. The SIGKILL to the group is sent when stop() returns, but
+  // a loaded kernel may take a moment to end the background sleep (it is not our child to wait for).
+  const auto limit = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (liveProcessesInGroup(sleeper.pid()) > 0 && std::chrono::steady_clock::now() < limit)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(liveProcessesInGroup(sleeper.pid()), 0);
   EXPECT_THROW(ChildProcess(LaunchSpec{dir.path() / "missing", {}, dir.path() / "out.log", {}, {}}),
                std::runtime_error);
 }
