@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
   // --fake-silent-unum N: player N ends at once without saying it connected (a player that fails).
   if (options.count("--fake-silent-unum") && std::stoi(options["--fake-silent-unum"]) == unum) return 1;
   // The runner starts the next player once this one says so (the real player: after the init reply).
-  std::cerr << "player: connected as L " << unum << std::endl;
+  // One write, so that the team's lines do not interleave (the runner goes on at the marker already).
+  std::cerr << ("player: connected as L " + std::to_string(unum) + "\n") << std::flush;
 
   if (options["--policy"] == "learn" && unum >= 6 && unum <= 9) {
     const std::filesystem::path dir = options.at("--weights");
