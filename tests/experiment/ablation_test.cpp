@@ -88,7 +88,6 @@ TEST(Ablation, RunsEveryVariantResumesAndWritesItsTable) {
   config.game.working_dir = dir.path();
   config.game.half_time = 10.0;
   config.game.timeout = std::chrono::seconds(20);
-  config.game.pacing = {std::chrono::milliseconds(5), std::chrono::milliseconds(2), std::chrono::milliseconds(5)};
   std::ostringstream log;
   const auto written = runAblation(config, ports, log);
   ASSERT_EQ(written.size(), 2u);

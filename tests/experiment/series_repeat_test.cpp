@@ -2,10 +2,10 @@
 // same (show ...) records in every game log and the same decision logs, episode logs and weights.
 // Changes that only make the runner, the server or the logs faster must keep it passing; a change
 // meant to alter play writes the file again:
-//   PASSGRAD_SERIES_DIGESTS_OUT=tests/data/series_digests.txt build/tests/experiment_test \
-//     --gtest_filter='SeriesRepeat.*'
+//   PASSGRAD_SERIES_DIGESTS_OUT=tests/data/series_digests.txt build/tests/experiment_test --gtest_filter='SeriesRepeat.*'
 // (PASSGRAD_E2E_BIN_DIR=OTHER/build/bin plays the series with another build's experiment, server and
-// player, e.g. the previous main, to write or check the file with it.)
+// player. The file was written by a4d07ed, whose only base team was today's profile passgrad, without
+// --profile, which it did not know.)
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <zlib.h>
@@ -60,6 +60,16 @@ std::string showRecords(const std::string& log) {
   return shows;
 }
 
+// A weights file without its recent_rewards line: the running-mean baseline's window came later, and
+// no rule of play reads it unless reward_baseline = running_mean.
+std::string withoutRecentRewards(const std::string& text) {
+  std::istringstream in(text);
+  std::string kept;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("recent_rewards", 0) != 0) kept += line + "\n";
+  return kept;
+}
+
 // "NAME DIGEST" lines: per game the show records, per learner file its content.
 std::map<std::string, std::string> digests(const fs::path& out) {
   std::map<std::string, std::string> d;
@@ -73,11 +83,14 @@ std::map<std::string, std::string> digests(const fs::path& out) {
       const std::string shows = showRecords(readGameLog(path));
       d[fs::relative(path.parent_path(), out).string() + "/shows"] =
           hex(fnv1a(shows)) + " " + std::to_string(std::count(shows.begin(), shows.end(), '\n'));
-    } else if ((path.parent_path().filename() == "decisions" || path.parent_path().filename() == "episodes") &&
-               path.extension() == ".csv") {
+    } else if (path.extension() == ".csv" &&
+               (path.parent_path().filename() == "decisions" ||
+                (path.parent_path().filename() == "episodes" && path.parent_path().parent_path().filename() != "decisions"))) {
+      // A game's decisions/options/ and decisions/episodes/ (for its replay page) came later and are
+      // made from the same decisions and episodes.
       d[name] = hex(fnv1a(readTextFile(path)));
     } else if (path.extension() == ".weights" && path.parent_path().filename() == "weights") {
-      d[name] = hex(fnv1a(readTextFile(path)));
+      d[name] = hex(fnv1a(withoutRecentRewards(readTextFile(path))));
     }
   }
   return d;
@@ -101,10 +114,12 @@ TEST(SeriesRepeat, ASeededSeriesPlaysTheGamesOfTheDigestFile) {
     const fs::path& path() const { return p; }
   } dir{out};
   const std::string experiment = (bin / "experiment").string();
-  // Two evaluation games (both sides) and one learning game, 600 cycles each.
-  ASSERT_EQ(run(experiment + " evaluate --weights none --games 2 --half-time 30 --seed 7 --out " +
+  // Two evaluation games (both sides) and one learning game, 600 cycles each, with the base team the
+  // previous main had (profile passgrad: it must still play exactly as it did).
+  ASSERT_EQ(run(experiment + " evaluate --profile passgrad --weights none --games 2 --half-time 30 --seed 7 --out " +
                 (dir.path() / "eval").string()), 0);
-  ASSERT_EQ(run(experiment + " learn --games 1 --half-time 30 --seed 7 --out " + (dir.path() / "learn").string()), 0);
+  ASSERT_EQ(run(experiment + " learn --profile passgrad --games 1 --half-time 30 --seed 7 --out " +
+                (dir.path() / "learn").string()), 0);
 
   std::string text;
   for (const auto& [name, digest] : digests(dir.path())) text += name + ' ' + digest + '\n';
