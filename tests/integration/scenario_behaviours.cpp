@@ -65,7 +65,10 @@ class KickToPoint final : public Behaviour {
     if (!wm.isPlayOn()) return {};
     if (wm.ballKickable() && !done_) {
       kicked_ = true;
-      return skills::withLook(wm, shot_ ? skills::shoot(wm, target_) : skills::passToPoint(wm, target_));
+      CommandSet kick = skills::withLook(wm, shot_ ? skills::shoot(wm, target_) : skills::passToPoint(wm, target_));
+      // As build/bin/player does: a kick is announced, so that a goalkeeper of ours knows who played it.
+      if (kick.body.kind == BodyCommand::Kind::Kick) kick.say = std::string(kKickSay);
+      return kick;
     }
     if (kicked_) done_ = true;  // the ball has left: one pass only
     return skills::withLook(wm, BodyCommand::none());
