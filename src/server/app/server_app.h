@@ -78,6 +78,7 @@ class ServerApp final : public CycleLoop {
     bool waited = false;                // sent (think) this cycle
     int see_count = 0;                  // synch-see counter (spec 2.2), not reset by change_view
     std::vector<std::string> pending;   // synch mode: datagrams kept until the step, in arrival order
+    std::string init_text;              // the (init ...) that seated this player
   };
   struct Trainer : Client {
     bool eye = false;

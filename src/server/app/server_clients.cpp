@@ -57,6 +57,18 @@ void ServerApp::onInitPort(const UdpEndpoint& from, std::string_view bytes) {
     sendToPlayer(it->second, "(error only_init_allowed_on_init_port)");
     return;
   }
+  if (const auto it = client_of_peer_.find(from); it != client_of_peer_.end() && startsWith(text, "(init")) {
+    // The same init again from the same socket: the welcome was lost on the way (UDP), so the player
+    // asks again. It gets the welcome again instead of a second seat that nobody would ever use (a
+    // new player that never moves, and one teammate fewer at the end of the team).
+    Client& known = *clients_[static_cast<std::size_t>(it->second)];
+    const PlayerId id = PlayerId::fromIndex(it->second);
+    if (known.init_text == text && sim_.state().player(id).connected) {
+      sendWelcome(known, id, false, sim_.state().game.play_mode);
+      flushEvents();
+      return;
+    }
+  }
   const ConnectResult result = sim_.handleInitDatagram(text);
   if (!result.ok()) {
     init_socket_->queue(result.error, from);
@@ -75,6 +87,7 @@ void ServerApp::onInitPort(const UdpEndpoint& from, std::string_view bytes) {
     return;
   }
   client->peer = from;
+  client->init_text = std::string(text);
   client->socket->connectTo(from);
   poller_.add(client->socket, [this, index](const UdpEndpoint&, std::string_view b) { onPlayerDatagram(index, b); });
   clients_[static_cast<std::size_t>(index)] = std::move(client);
