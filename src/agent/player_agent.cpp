@@ -57,8 +57,8 @@ int PlayerAgent::run() {
       last_receive_ = now;
       handleDatagram(*datagram);
     } else if (now - last_receive_ > silence) {
-      std::cerr << "player " << wm_.unum() << ": no message from the server for " << options_.server_timeout_s
-                << " s, exiting\n";
+      std::cerr << "player " << wm_.unum() << ": the server stopped answering: no message from the server for "
+                << options_.server_timeout_s << " s, exiting\n";
       log(LogLevel::Info, "server silent, exiting");
       break;
     }
