@@ -46,6 +46,7 @@ int PlayerAgent::run() {
   if (!connect()) return 1;
   last_receive_ = Clock::now();
   const auto silence = std::chrono::duration<double>(options_.server_timeout_s);
+  bool server_lost = false;
   while (!game_over_) {
     const auto datagram = connection_.receive(nextTimeout());
     const auto now = Clock::now();
@@ -60,6 +61,7 @@ int PlayerAgent::run() {
       std::cerr << "player " << wm_.unum() << ": the server stopped answering: no message from the server for "
                 << options_.server_timeout_s << " s, exiting\n";
       log(LogLevel::Info, "server silent, exiting");
+      server_lost = true;
       break;
     }
     if (see_deadline_ && Clock::now() >= *see_deadline_) {
@@ -70,7 +72,7 @@ int PlayerAgent::run() {
   // Leave first, so that a synch-mode server does not wait for us while the learner saves.
   connection_.send("(bye)");
   finishGame();
-  return 0;
+  return server_lost ? kExitServerLost : 0;
 }
 
 bool PlayerAgent::connect() {

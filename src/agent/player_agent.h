@@ -28,7 +28,10 @@ class PlayerAgent {
   PlayerAgent(PlayerOptions options, FormationSet formations, std::uint64_t seed);
   ~PlayerAgent();
 
-  // Returns the process exit code: 0 after time_over or a quiet server, 1 when the connection failed.
+  // Exit code after the server went quiet mid-game (the weights are saved, but the game did not end).
+  static constexpr int kExitServerLost = 3;
+  // Returns the process exit code: 0 after time_over or a stop signal, kExitServerLost after a quiet
+  // server, 1 when the connection failed.
   int run();
 
  private:

@@ -122,7 +122,8 @@ TEST(PlayerLoop, SynchModeAnswersEveryThinkWithOneDoneAndOneBodyCommandAtMost) {
   const int code = agent.run();
   server_thread.join();
 
-  EXPECT_EQ(code, 0);
+  // The script ends without time_over: the player leaves when the server goes quiet, and says so.
+  EXPECT_EQ(code, PlayerAgent::kExitServerLost);
   EXPECT_EQ(server.init, "(init Alpha (version 19))");  // the NUL terminator is stripped by the script
   const auto thinks = std::count(script.begin(), script.end(), std::string("(think)"));
   ASSERT_EQ(static_cast<long>(server.think_answers.size()), thinks);
@@ -150,7 +151,8 @@ TEST(PlayerLoop, RealTimeModeSendsAtMostOneDatagramPerCycle) {
   const int code = agent.run();
   server_thread.join();
 
-  EXPECT_EQ(code, 0);
+  // The script ends without time_over: the player leaves when the server goes quiet, and says so.
+  EXPECT_EQ(code, PlayerAgent::kExitServerLost);
   ASSERT_GT(server.cycles.size(), 50u);
   std::size_t acted = 0;
   for (const auto& cycle : server.cycles) {
