@@ -1,5 +1,5 @@
 // A stand-in for the player in the experiment tests. It sends (init TEAM ...) to the server port and,
-// as a learning midfielder (numbers 6..9, taken from the seed the experiment derives per player),
+// as a learning midfielder (numbers 6..9, from the fake server's init reply),
 // adds one to the game count in its weights file and appends one episode row at once, as a player
 // that saves during the game would. Then it waits until the server has gone.
 #include <arpa/inet.h>
@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -36,7 +37,6 @@ int main(int argc, char** argv) {
     if (arg.rfind("--", 0) == 0 && std::string(argv[i + 1]).rfind("--", 0) != 0) options[arg] = argv[++i];
   }
   const int port = std::stoi(options.at("--port"));
-  const int unum = static_cast<int>(std::stoull(options.at("--seed")) % 50);
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
   sockaddr_in address{};
   address.sin_family = AF_INET;
@@ -44,6 +44,13 @@ int main(int argc, char** argv) {
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   const std::string init = "(init " + options.at("--team") + " (version 19))";
   ::sendto(fd, init.data(), init.size(), 0, reinterpret_cast<sockaddr*>(&address), sizeof address);
+  // The number comes from the server's reply (connection order), as for the real player.
+  timeval wait{5, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &wait, sizeof wait);
+  char reply[128] = {};
+  char side = '?';
+  int unum = 0;
+  if (::recv(fd, reply, sizeof reply - 1, 0) <= 0 || std::sscanf(reply, "(init %c %d", &side, &unum) != 2) return 1;
 
   if (options["--policy"] == "learn" && unum >= 6 && unum <= 9) {
     const std::filesystem::path dir = options.at("--weights");

@@ -46,15 +46,21 @@ int main(int argc, char** argv) {
   std::vector<std::string> teams;
   int inits = 0;
   const auto limit = std::chrono::steady_clock::now() + std::chrono::seconds(8);
+  std::map<std::string, int> seated;  // players per team: the next uniform number, in connection order
   while (inits < 22 && std::chrono::steady_clock::now() < limit) {
     char buffer[512];
-    const ssize_t n = ::recv(fd, buffer, sizeof buffer - 1, 0);
+    sockaddr_in from{};
+    socklen_t from_size = sizeof from;
+    const ssize_t n = ::recvfrom(fd, buffer, sizeof buffer - 1, 0, reinterpret_cast<sockaddr*>(&from), &from_size);
     if (n <= 0) continue;
     const std::string message(buffer, static_cast<std::size_t>(n));
     if (message.rfind("(init ", 0) != 0) continue;
     ++inits;
     const std::string team = message.substr(6, message.find(' ', 6) - 6);
     if (std::find(teams.begin(), teams.end(), team) == teams.end()) teams.push_back(team);
+    const char side = teams.front() == team ? 'l' : 'r';
+    const std::string reply = std::string("(init ") + side + " " + std::to_string(++seated[team]) + " before_kick_off)";
+    ::sendto(fd, reply.data(), reply.size(), 0, reinterpret_cast<const sockaddr*>(&from), from_size);
   }
   std::cout << "fake_server: " << inits << " players" << std::endl;
   while (hang) std::this_thread::sleep_for(std::chrono::seconds(1));

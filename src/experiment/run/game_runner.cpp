@@ -29,8 +29,12 @@ std::string number(double value) {
 
 std::string boolText(bool value) { return value ? "true" : "false"; }
 
-std::uint64_t playerSeed(std::uint64_t game_seed, bool right_team, int index) {
-  return (game_seed * 100 + (right_team ? 50 : 0) + static_cast<std::uint64_t>(index) + 1) % 2147483647u;
+// One seed per team: each player draws from seed + 7919 * its uniform number (PlayerAgent), so its
+// stream follows the number the server gave it, not the order in which the processes were started.
+// (A seed per process made a game depend on the connection order: on a loaded machine two players
+// connected the other way round now and then, swapped their streams and played another game.)
+std::uint64_t teamSeed(std::uint64_t game_seed, bool right_team) {
+  return (game_seed * 100 + (right_team ? 50 : 0) + 1) % 2147483647u;
 }
 
 class Game {
@@ -96,7 +100,7 @@ class Game {
 
   void startTeam(const TeamSetup& team, bool right_team, const std::filesystem::path& log) {
     for (int index = 0; index < kPlayersPerTeam; ++index) {
-      const auto args = playerArguments(team, ports_.playerPort(), index, playerSeed(spec_.seed, right_team, index));
+      const auto args = playerArguments(team, ports_.playerPort(), index, teamSeed(spec_.seed, right_team));
       players_.emplace_back(LaunchSpec{spec_.player, args, log, {}, spec_.working_dir});
       pause(index == 0 ? spec_.pacing.after_goalie : spec_.pacing.between_players);
     }
@@ -128,9 +132,23 @@ class Game {
       std::this_thread::sleep_for(kPollInterval);
     }
     int killed = 0;
-    for (auto& p : players_) killed += p.running() ? 1 : 0;
+    std::string failed;  // players that ended by themselves with an error
+    for (std::size_t i = 0; i < players_.size(); ++i) {
+      if (players_[i].running()) ++killed;
+      else if (const int code = players_[i].exitCode().value_or(0); code != 0)
+        failed += " " + playerName(i) + " (code " + std::to_string(code) + ")";
+    }
     stopAll(players_, milliseconds(2000));
+    // A player that lost its server (exit 3) or failed otherwise did not play the game to its end: a
+    // server that stalled and came back finishes its game with nobody on the field, which must not count.
+    if (!failed.empty())
+      throw GameError("players exited with an error:" + failed + " (exit 3: the server stopped answering)");
     return killed;
+  }
+
+  std::string playerName(std::size_t index) const {
+    const bool right = index >= static_cast<std::size_t>(kPlayersPerTeam);
+    return (right ? spec_.right.name : spec_.left.name) + " " + std::to_string(index % kPlayersPerTeam + 1);
   }
 
   void readScore(GameOutcome& outcome) {
