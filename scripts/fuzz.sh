@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang under ASan+UBSan and runs one of them.
 # Usage: scripts/fuzz.sh [TARGET] [RUNS]    default: sexp_fuzz 1000000
+# Targets: sexp_fuzz, server_command_fuzz, sensor_scanner_fuzz (see/sense_body scanners against the generic reader).
 # The corpus starts from the real server datagrams in tests/data and grows in fuzz-corpus/TARGET.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -31,5 +32,13 @@ if [ -z "$(ls -A "$corpus")" ]; then
   i=0
   { grep -E '^recv[0-9]? ' "$log" | cut -d' ' -f3-; grep -E '^send[0-9@]*[0-9]* ' "$log" | cut -d' ' -f2-; } |
     while IFS= read -r line; do printf '%s' "$line" > "$corpus/seed-$i"; i=$((i + 1)); done
+  if [ "$target" = sensor_scanner_fuzz ]; then
+    # The differential scanner target: also every see and sense_body of the other real-server traces.
+    i=0
+    for log in "$root/tests/data/rcssserver-19/see-samples.log" "$root/tests/data/rcssserver-19/physics-noise-off-raw.log"; do
+      grep -oE '\((see|sense_body) .*' "$log" | sed 's/\\n$//' |
+        while IFS= read -r line; do printf '%s' "$line" > "$corpus/sensor-$(basename "$log" .log)-$i"; i=$((i + 1)); done
+    done
+  fi
 fi
 "$build/bin/$target" -runs="$runs" -max_len=8192 -print_final_stats=1 "$corpus"

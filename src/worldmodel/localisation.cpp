@@ -38,7 +38,7 @@ double distSigma(double d) {
   const double round_part = 0.1 / std::sqrt(12.0);
   return std::sqrt(log_part * log_part + round_part * round_part) + 1e-3;
 }
-constexpr double kDirSigmaRad = (1.0 / std::sqrt(12.0)) * kRadPerDeg + 1e-4;
+const double kDirSigmaRad = (1.0 / std::sqrt(12.0)) * kRadPerDeg + 1e-4;
 
 // Head angle from a line given the reference normal's direction (own frame).
 AngleDeg headFromLine(double line_dir, AngleDeg normal) {
