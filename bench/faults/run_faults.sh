@@ -2,15 +2,16 @@
 # Fault benchmark: full games of the team against itself (both teams learning) through
 # bench/faults/udp_chaos, one game per fault setting, on the project's soccer_server. Real-time mode
 # (server::synch_mode=false, 100 ms cycles, server::half_time=60: about 2 minutes a game) at 0, 5, 10
-# and 20 % loss each way, then 5 % duplicates with 20 ms jitter (and 5 % reordering); synch mode at 0
-# and 5 % loss. Prints one line per game and writes OUT/faults.csv (one row per setting) and
+# and 20 % loss each way, then 5 % duplicates with 20 ms jitter (and 5 % reordering); synch mode at 0,
+# 1 and 5 % loss (each lost (think) or (done) makes the server wait 1250 ms; 20 such cycles in a row end
+# the game, as on rcssserver). Prints one line per game and writes OUT/faults.csv (one row per setting) and
 # OUT/faults.md (the same as a table), keeping each game's folder in OUT/<setting>/.
 #
 # Usage: bench/faults/run_faults.sh [--build DIR] [--out DIR] [--half-time SECONDS] [--seed N]
 #                                   [--only NAME[,NAME...]]
 #   --out        result folder (default runs/faults)
 #   --only       play only these settings (names as in the first column, e.g. rt-loss5,sync-loss0)
-# Columns: players alive at the end (counters still moving in the last 50 cycles, of 22), the share of
+# Columns: players alive at the end (their counters still moving in the last 50 cycles, of 22), the share of
 # player-cycles without a body command, goals, passes tried/completed (bench/team/game_stats), drop
 # balls, players that left because the server went quiet, the learners' episodes, episodes with
 # L <= 0, decisions counted twice, weights files torn (bench/faults/fault_stats), and the relay's counts.
@@ -47,6 +48,7 @@ settings=(
   "rt-loss20|false|--drop 0.20"
   "rt-dup5-jitter20|false|--duplicate 0.05 --jitter-ms 20 --reorder 0.05"
   "sync-loss0|true|--drop 0"
+  "sync-loss1|true|--drop 0.01"
   "sync-loss5|true|--drop 0.05"
 )
 
@@ -71,7 +73,8 @@ wait_for_line() {  # FILE SED-EXPRESSION -> prints the first match, waits up to 
 play_one() {  # NAME SYNCH RELAY-OPTIONS...
   local name=$1 synch=$2
   shift 2
-  local dir=$out/$name
+  local dir=$out/$name started
+  started=$(date +%s)
   rm -rf "$dir"
   mkdir -p "$dir"/{left,right}/{episodes,decisions,weights}
   "$build/bin/soccer_server" server::port=0 server::coach_port=0 server::olcoach_port=0 \
@@ -127,10 +130,10 @@ play_one() {  # NAME SYNCH RELAY-OPTIONS...
   )
   quiet=$(cat "$dir"/{left,right}/team-*/player-*.log | grep -c "no message from the server")
   crashed=$(cat "$dir"/{left,right}/team-*/player-*.exit 2>/dev/null | grep -vc '^0$')
-  # players_alive/seen come from the same show records for both sides: take one side's, not the sum.
-  local alive seen nobody cycles drops episodes bad_l overlap twice w_ok w_torn
+  # players_alive comes from the show records (both sides at once): from one call, not the sum.
+  local alive nobody cycles drops episodes bad_l overlap twice w_ok w_torn
   IFS=$'\t' read -r _ _ nobody cycles drops episodes bad_l overlap twice w_ok w_torn <<< "$faults"
-  IFS=$'\t' read -r alive seen _ <<< "$("$build/bin/fault_stats" "$rcg")"
+  IFS=$'\t' read -r alive _ <<< "$("$build/bin/fault_stats" "$rcg")"
   nobody=$((nobody / 2)) cycles=$((cycles / 2)) drops=$((drops / 2))
   local score_l score_r pass_l compl_l pass_r compl_r
   IFS=$'\t' read -r score_l score_r pass_l compl_l pass_r compl_r _ <<< "$stats"
@@ -138,14 +141,14 @@ play_one() {  # NAME SYNCH RELAY-OPTIONS...
   relay=$(awk -F'\t' '$1 == "to_server" { ts = $3 "/" $4 "/" $8 } $1 == "to_client" { tc = $3 "/" $4 "/" $8 }
                       END { print ts "\t" tc }' "$dir/relay.tsv")
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%.1f\t%s-%s\t%s/%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' \
-    "$name" "$(date -u +%F)" "$server_exit" "$alive" "$seen" "$quiet/$crashed" \
+    "$name" "$(date -u +%F)" "$server_exit" "$alive" "$(awk -v a="$started" -v b="$(date +%s)" 'BEGIN { printf "%.1f", (b - a) / 60 }')" "$quiet/$crashed" \
     "$(awk -v n="$nobody" -v c="$cycles" 'BEGIN { print (c > 0 ? 100 * n / c : 0) }')" \
     "$score_l" "$score_r" "$((pass_l + pass_r))" "$((compl_l + compl_r))" "$drops" "$episodes" "$bad_l" "$overlap" \
     "$twice" "$w_ok" "$w_torn" "$relay" >> "$out/faults.csv"
   tail -n 1 "$out/faults.csv"
 }
 
-header="setting\tdate\tserver_exit\tplayers_alive\tplayers_seen\tleft_quiet/exit_nonzero\tno_body_pct\tgoals\tpasses/completed\tdrop_balls\tepisodes\tbad_L\toverlapping\ttwice_counted\tweights_ok\tweights_torn\trelay_to_server_drop/dup/ooo\trelay_to_client_drop/dup/ooo"
+header="setting\tdate\tserver_exit\tplayers_alive\tminutes\tleft_quiet/exit_nonzero\tno_body_pct\tgoals\tpasses/completed\tdrop_balls\tepisodes\tbad_L\toverlapping\ttwice_counted\tweights_ok\tweights_torn\trelay_to_server_drop/dup/ooo\trelay_to_client_drop/dup/ooo"
 printf "$header\n" > "$out/faults.csv"
 echo "run_faults: results in $out/faults.csv"
 n=0
