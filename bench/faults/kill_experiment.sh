@@ -53,10 +53,14 @@ full=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f", e - s }')
 echo "kill_experiment: uninterrupted run took $full s (exit $status)"
 [ "$status" -eq 0 ] || { echo "kill_experiment: the uninterrupted run failed, see $out/uninterrupted.log" >&2; exit 1; }
 
-# Kill moments: uniform in [0.5, full/10] s after each start (seeded), so that KILLS kills spread
-# over about the whole run, the early ones (start-up, first game) and the late ones (report) included.
+# Kill moments: uniform in [0.5, 2.5 g] s after each start (seeded), g = the uninterrupted run's time
+# per game. A restart plays its cut game again, so an attempt gets on by about one game on average and
+# the kills spread over the whole run: start-up, learning, checkpoints, evaluations, the report.
+games=$(cat "$out/uninterrupted/learn.csv" "$out"/uninterrupted/eval/*/eval.csv | grep -vc '^game,')
+per_game=$(awk -v t="$full" -v n="$games" 'BEGIN { printf "%.1f", t / n }')
+echo "kill_experiment: $games games, $per_game s per game; kill moments uniform in [0.5, 2.5 x $per_game] s"
 echo "attempt,seconds_after_start,outcome" > "$out/kills.csv"
-awk_rng() { awk -v seed="$seed" -v n="$kills" -v top="$full" 'BEGIN { srand(seed); for (i = 0; i < n; ++i) printf "%.2f\n", 0.5 + rand() * (top / 10 - 0.5) }'; }
+awk_rng() { awk -v seed="$seed" -v n="$kills" -v g="$per_game" 'BEGIN { srand(seed); for (i = 0; i < n; ++i) printf "%.2f\n", 0.5 + rand() * (2.5 * g - 0.5) }'; }
 attempt=0
 finished=0
 for moment in $(awk_rng); do
