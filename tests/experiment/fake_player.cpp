@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   char side = '?';
   int unum = 0;
   if (::recv(fd, reply, sizeof reply - 1, 0) <= 0 || std::sscanf(reply, "(init %c %d", &side, &unum) != 2) return 1;
+  std::fprintf(stderr, "player: connected as %c %d\n", side, unum);  // as the real player: the runner waits for it
 
   if (options["--policy"] == "learn" && unum >= 6 && unum <= 9) {
     const std::filesystem::path dir = options.at("--weights");

@@ -15,6 +15,8 @@ using std::chrono::milliseconds;
 constexpr int kPlayersPerTeam = 11;
 constexpr milliseconds kServerStartLimit{10000};
 constexpr milliseconds kPollInterval{100};
+// A player normally has its number within tens of milliseconds; past this the next one starts anyway.
+constexpr milliseconds kConnectLimit{5000};
 // Players save their weights when the game ends; give them time to do so before stopping them.
 constexpr milliseconds kPlayerExitGrace{15000};
 // A server left alone with no player (all crashed) cannot finish a game in synch mode.
@@ -102,7 +104,23 @@ class Game {
     for (int index = 0; index < kPlayersPerTeam; ++index) {
       const auto args = playerArguments(team, ports_.playerPort(), index, teamSeed(spec_.seed, right_team));
       players_.emplace_back(LaunchSpec{spec_.player, args, log, {}, spec_.working_dir});
+      waitUntilConnected(log, index + 1);
       pause(index == 0 ? spec_.pacing.after_goalie : spec_.pacing.between_players);
+    }
+  }
+
+  // The server numbers the players in connection order: the next one starts once this one has its
+  // number ("connected as" in the team's log), else on a loaded machine a field player overtook the
+  // goalkeeper now and then, took number 1 and a seeded game came out different.
+  void waitUntilConnected(const std::filesystem::path& log, int players_in) {
+    const auto limit = Clock::now() + kConnectLimit;
+    while (Clock::now() < limit && players_.back().running()) {
+      const std::string text = readTextFile(log);
+      int connected = 0;
+      for (auto at = text.find("connected as"); at != std::string::npos; at = text.find("connected as", at + 1))
+        ++connected;
+      if (connected >= players_in) return;
+      pause(milliseconds(5));
     }
   }
 
