@@ -99,11 +99,13 @@ ShortGame playShortGame(const fs::path& dir, std::chrono::milliseconds gap) {
   if (server <= 0) return game;
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
 
+  // One seed per team: a player draws from seed + 7919 * its number, so two players that connect the
+  // other way round (15 ms apart on a loaded machine) do not swap their random streams.
   std::vector<pid_t> players;
   for (const std::string team : {"Alpha", "Beta"}) {
     for (int unum = 1; unum <= 11; ++unum) {
       std::vector<std::string> args{(bin / "player").string(), "--host", "127.0.0.1", "--port", std::to_string(port),
-                                    "--team", team, "--seed", std::to_string(unum), "--policy", "random",
+                                    "--team", team, "--seed", team == "Alpha" ? "1" : "2", "--policy", "random",
                                     "--episode-log", "none", "--weights", (dir / "weights").string(),
                                     "--conf", (root / "conf/player.conf").string(),
                                     "--formations", (root / "conf/formations.conf").string(),

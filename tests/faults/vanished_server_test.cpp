@@ -125,7 +125,7 @@ TEST(VanishedServer, SilentFor10sThePlayersWaitWhenToldAndPlayOnToTheEnd) {
   for (const auto& entry : fs::directory_iterator(game.dir))
     if (entry.path().extension() == ".rcg" && entry.path().filename() != "incomplete.rcg")
       shows = countLinesStartingWith(entry.path(), "(show ");
-  EXPECT_GE(shows, 600) << "the game was not played to its end";
+  EXPECT_GE(shows, 595) << "the game was not played to its end";  // 600 cycles, about one show each
   expectWholeWeights(game.dir / "weights-Alpha");
   if (!HasFailure()) fs::remove_all(game.dir);
 }

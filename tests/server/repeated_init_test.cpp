@@ -12,9 +12,14 @@ namespace {
 using namespace std::chrono_literals;
 using testing::TestServer;
 
+// The welcome (init reply, parameters, player types, ok synch_see), without the (think)s and sensors
+// that a seated player gets in between.
 std::vector<std::string> welcomeOf(UdpClient& c) {
   std::vector<std::string> out;
   while (auto m = c.receive(2000ms)) {
+    if (m->rfind("(think)", 0) == 0 || m->rfind("(sense_body", 0) == 0 || m->rfind("(see ", 0) == 0 ||
+        m->rfind("(hear ", 0) == 0)
+      continue;
     out.push_back(*m);
     if (m->rfind("(ok synch_see)", 0) == 0) break;
   }
