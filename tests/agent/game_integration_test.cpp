@@ -112,7 +112,13 @@ ShortGame playShortGame(const fs::path& dir, std::chrono::milliseconds gap) {
                                     "--learning-conf", (root / "conf/learning.conf").string(),
                                     "--server-timeout", "5"};
       if (unum == 1) args.push_back("--goalie");
-      players.push_back(spawn(args, dir / (team + "-" + std::to_string(unum) + ".out")));
+      const fs::path out = dir / (team + "-" + std::to_string(unum) + ".out");
+      players.push_back(spawn(args, out));
+      // The server numbers players in connection order: the next one starts once this one has its
+      // number (a field player could overtake the goalkeeper on a loaded machine), then after `gap`.
+      const auto connect_limit = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (std::chrono::steady_clock::now() < connect_limit && readFile(out).find("connected as") == std::string::npos)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
       std::this_thread::sleep_for(gap);
     }
   }
