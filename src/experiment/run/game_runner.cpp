@@ -32,8 +32,12 @@ std::string number(double value) {
 
 std::string boolText(bool value) { return value ? "true" : "false"; }
 
-std::uint64_t playerSeed(std::uint64_t game_seed, bool right_team, int index) {
-  return (game_seed * 100 + (right_team ? 50 : 0) + static_cast<std::uint64_t>(index) + 1) % 2147483647u;
+// One seed per team: each player draws from seed + 7919 * its uniform number (PlayerAgent), so its
+// stream follows the number the server gave it, not the order in which the processes were started.
+// (A seed per process made a game depend on the connection order: on a loaded machine two players
+// connected the other way round now and then, swapped their streams and played another game.)
+std::uint64_t teamSeed(std::uint64_t game_seed, bool right_team) {
+  return (game_seed * 100 + (right_team ? 50 : 0) + 1) % 2147483647u;
 }
 
 class Game {
@@ -96,7 +100,7 @@ class Game {
     for (int index = 0; index < kPlayersPerTeam; ++index) {
       // Counted afresh for each player: one that never connected does not hold up the others.
       const int target = watch.connected() + 1;
-      const auto args = playerArguments(team, ports_.playerPort(), index, playerSeed(spec_.seed, right_team, index));
+      const auto args = playerArguments(team, ports_.playerPort(), index, teamSeed(spec_.seed, right_team));
       players_.emplace_back(LaunchSpec{spec_.player, args, log, {}, spec_.working_dir});
       const auto limit = Clock::now() + spec_.pacing.connect_limit;
       while (!watch.waitFor(target, players_.back(), milliseconds(200))) {
@@ -135,9 +139,23 @@ class Game {
       waitForAnyExit(players, std::min(kStopCheckInterval, std::chrono::duration_cast<milliseconds>(limit - Clock::now())));
     }
     int killed = 0;
-    for (auto& p : players_) killed += p.running() ? 1 : 0;
+    std::string failed;  // players that ended by themselves with an error
+    for (std::size_t i = 0; i < players_.size(); ++i) {
+      if (players_[i].running()) ++killed;
+      else if (const int code = players_[i].exitCode().value_or(0); code != 0)
+        failed += " " + playerName(i) + " (code " + std::to_string(code) + ")";
+    }
     stopAll(players_, milliseconds(2000));
+    // A player that lost its server (exit 3) or failed otherwise did not play the game to its end: a
+    // server that stalled and came back finishes its game with nobody on the field, which must not count.
+    if (!failed.empty())
+      throw GameError("players exited with an error:" + failed + " (exit 3: the server stopped answering)");
     return killed;
+  }
+
+  std::string playerName(std::size_t index) const {
+    const bool right = index >= static_cast<std::size_t>(kPlayersPerTeam);
+    return (right ? spec_.right.name : spec_.left.name) + " " + std::to_string(index % kPlayersPerTeam + 1);
   }
 
   void readScore(GameOutcome& outcome) {
