@@ -52,8 +52,9 @@ int main(int argc, char** argv) {
   char side = '?';
   int unum = 0;
   if (::recv(fd, reply, sizeof reply - 1, 0) <= 0 || std::sscanf(reply, "(init %c %d", &side, &unum) != 2) return 1;
-  // --fake-silent-unum N: player N ends at once without saying it connected (a player that fails).
-  if (options.count("--fake-silent-unum") && std::stoi(options["--fake-silent-unum"]) == unum) return 1;
+  // --fake-silent-unum N: player N leaves at once, quietly, without saying it connected (a player the
+  // runner must not wait for; exit 0, since a player that exits with an error fails the game).
+  if (options.count("--fake-silent-unum") && std::stoi(options["--fake-silent-unum"]) == unum) return 0;
   // The runner starts the next player once this one says so, as the real player does after the init
   // reply. One write, so that the team's lines do not interleave.
   std::cerr << ("player: connected as " + std::string(1, side) + " " + std::to_string(unum) + "\n") << std::flush;

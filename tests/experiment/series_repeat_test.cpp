@@ -4,8 +4,10 @@
 // meant to alter play writes the file again:
 //   PASSGRAD_SERIES_DIGESTS_OUT=tests/data/series_digests.txt build/tests/experiment_test --gtest_filter='SeriesRepeat.*'
 // (PASSGRAD_E2E_BIN_DIR=OTHER/build/bin plays the series with another build's experiment, server and
-// player. The file was written by a4d07ed, whose only base team was today's profile passgrad, without
-// --profile, which it did not know.)
+// player.) The file was first written by a4d07ed, whose only base team is today's profile passgrad,
+// and the profiles, the viewer's logs and the faster runner still reproduced it (ad50dc0); it was
+// written again when each team got one seed (players draw from seed + 7919 * unum), which changes the
+// random streams on purpose.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <zlib.h>

@@ -171,10 +171,11 @@ TEST(PlayGame, StartsEachPlayerOnceTheOneBeforeHasConnected) {
   const TempDir dir;
   PortAllocator ports(defaultFirstPort(), 60000);
   playGame(fakeGame(dir.path(), 7), ports, [] { return false; });
-  // The stand-in prints its number (from its seed) once its init is sent: in start order, goalie first.
-  for (const char* team : {"left_players.log", "right_players.log"}) {
+  // The stand-in prints its side and number from the server's reply: in start order, goalie first.
+  for (const auto& [team, side] : {std::pair{"left_players.log", "l"}, std::pair{"right_players.log", "r"}}) {
     std::string expected;
-    for (int unum = 1; unum <= 11; ++unum) expected += "player: connected as L " + std::to_string(unum) + "\n";
+    for (int unum = 1; unum <= 11; ++unum)
+      expected += std::string("player: connected as ") + side + " " + std::to_string(unum) + "\n";
     EXPECT_EQ(readTextFile(dir.path() / "game" / team), expected) << team;
   }
 }
@@ -189,8 +190,8 @@ TEST(PlayGame, APlayerThatNeverConnectsHoldsUpNobody) {
   EXPECT_EQ(outcome.score.left_score, 7 % 3);
   const std::string left = readTextFile(dir.path() / "game" / "left_players.log");
   EXPECT_EQ(std::count(left.begin(), left.end(), '\n'), 10) << left;
-  EXPECT_EQ(left.find("connected as L 3\n"), std::string::npos);
-  EXPECT_NE(left.find("connected as L 11\n"), std::string::npos);
+  EXPECT_EQ(left.find("connected as l 3\n"), std::string::npos);
+  EXPECT_NE(left.find("connected as l 11\n"), std::string::npos);
 }
 
 TEST(PlayGame, ReadsTheScoreFromTheGameLog) {
