@@ -43,7 +43,7 @@ Errors errorsOf(const ScenarioResult& r, const std::function<bool(const TruthPla
 void report(const std::string& what, const Errors& e) {
   std::cout << "[live] " << what << ": rows " << e.rows << ", median position error " << median(e.position)
             << " m, median body error " << median(e.body) << " deg";
-  if (!e.ball.empty()) std::cout << ", median ball error " << median(e.ball) << " m";
+  if (!e.ball.empty()) std::cout << ", " << e.ball.size() << " ball estimates, median ball error " << median(e.ball) << " m";
   std::cout << std::endl;
 }
 
@@ -105,7 +105,9 @@ TEST(LiveBallEstimate, BallAt20MetresUnder1Metre) {
   ASSERT_TRUE(r.completed) << r.diagnostics;
   const Errors e = errorsOf(r);
   report("ball at 20 m", e);
-  ASSERT_GE(e.ball.size(), 30u) << r.diagnostics;
+  // 46 rows, 30 of them outside the warm-up after each move; now and then the trainer ends a cycle
+  // earlier and a row is missing (45 rows, 29 estimates: 1 run in 10 on 2026-12-17), so at least 28.
+  ASSERT_GE(e.ball.size(), 28u) << r.diagnostics;
   EXPECT_LT(median(e.ball), 1.0);
 }
 
