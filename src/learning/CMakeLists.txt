@@ -1,4 +1,4 @@
-# Pass-selection learning of the midfielders (shared/spec/method.md). Sees the world only through
+# Pass-selection learning of the midfielders (docs/method.md). Sees the world only through
 # learning/world_view.h; depends on common (geometry, play modes) and nothing else.
 add_library(learning
   heuristics.cpp

@@ -1,6 +1,6 @@
 #pragma once
 // The five pass heuristics U1..U5 of the paper's appendix (each in [0, 10]), as restated exactly in
-// shared/spec/method.md. Each heuristic is one short function over the passer's own world model, and
+// docs/method.md. Each heuristic is one short function over the passer's own world model, and
 // the quantities of the appendix (diff, AgentDist, OppDist, min_dist, OpponentsNum, goal_dist,
 // confidence) are functions of their own so the tests can pin every branch and border.
 #include <array>

@@ -4,7 +4,7 @@
 
 namespace pg {
 
-// Global coordinates of shared/spec/rcssserver.md section 5, in the order the server emits them.
+// Global coordinates of the flags and lines as rcssserver 19 places them, in the order the server emits them.
 const std::array<Landmark, kLandmarkCount>& landmarks() {
   static const std::array<Landmark, kLandmarkCount> table{{
     {"f c", {0, 0}},

@@ -1,6 +1,6 @@
 #pragma once
 // 2-D points and vectors in the global frame: origin at the centre spot, +x towards the right goal,
-// +y towards the bottom touchline, angles measured from +x towards +y (see shared/spec/rcssserver.md).
+// +y towards the bottom touchline, angles measured from +x towards +y (as rcssserver has them).
 #include <Eigen/Core>
 
 #include "common/geom/angle.h"

@@ -1,6 +1,6 @@
 #pragma once
 // rcssserver 19 player parameters: the ranges from which heterogeneous player types are drawn
-// (shared/spec/rcssserver.md section 1.4). random_seed = -1 means "seed from the clock" on the real
+// (rcssserver 19's player_param). random_seed = -1 means "seed from the clock" on the real
 // server; the value sent to clients is the seed actually used.
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Every rcssserver 19 server parameter, with its default, under its wire name (the name is the
-// documentation: see shared/spec/rcssserver.md section 1.3). Members are in the alphabetical order in
+// documentation: rcssserver 19's server_param). Members are in the alphabetical order in
 // which the server sends them. Values that the server derives and never sends are member functions.
 #include <string>
 
