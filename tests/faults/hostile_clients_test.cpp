@@ -111,10 +111,11 @@ TEST(HostileClients, TheHonestPlayersSynchGameIsUnchangedByTheAttack) {
   EXPECT_EQ(hostileFigure(report, "sent_random"), 10000) << report;
   EXPECT_EQ(hostileFigure(report, "sent_bogus_inits"), 1000) << report;
   // The server was up and answering during the attack (many answers are lost in the attacker's own
-  // receive buffer, which it reads only between sends).
+  // receive buffer, which it reads only between sends, so the count depends on the machine's load:
+  // 2649 in a clean-clone CI run at load 10 on 2026-12-17, more than 3000 on a quieter one).
   std::smatch m;
   ASSERT_TRUE(std::regex_search(report, m, std::regex(R"(reply ([0-9]+) \(error unknown_command\))"))) << report;
-  EXPECT_GT(std::stoi(m[1].str()), 3000) << report;
+  EXPECT_GT(std::stoi(m[1].str()), 1000) << report;
   ASSERT_GT(std::count(quiet.shows.begin(), quiet.shows.end(), '\n'), 590);
   EXPECT_TRUE(quiet.shows == attacked.shows) << "the attack changed the game; logs in " << dir;
   if (!HasFailure()) fs::remove_all(dir);
