@@ -32,7 +32,9 @@ endif()
 
 # One short game against our own server (label "integration"; about 10-30 s).
 if(TARGET player AND TARGET soccer_server)
-  passgrad_add_test(agent_game_test SERIAL SOURCES game_integration_test.cpp LABELS integration)
+  # The process helpers (spawn, wait, free ports) are the fault tests' (tests/faults/fault_support).
+  passgrad_add_test(agent_game_test SERIAL SOURCES game_integration_test.cpp ../faults/fault_support.cpp
+                    LABELS integration)
   target_compile_definitions(agent_game_test PRIVATE PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(agent_game_test player soccer_server)
 endif()
