@@ -36,6 +36,7 @@ PlayerAgent::PlayerAgent(PlayerOptions options, FormationSet formations, std::ui
       passes_(std::make_unique<UniformPassSelector>()) {
   execution_.positioning_reserve = options_.stamina_reserve;
   execution_.pass = skills::PassKick{options_.base.pass_end_speed, options_.base.lead_passes};
+  decision_settings_ = decisionSettings();
   wm_.setGoalie(options_.goalie);
   wm_.setGhostRemoval(options_.base.ghost_removal);
 }
@@ -210,7 +211,7 @@ void PlayerAgent::act(bool with_done) {
   timing_.acted();
   const Situation s = situationFrom(wm_, cycles_in_mode_, options_.base.known_player_confidence);
   if (learner_) observePossession(s);
-  DecisionContext context{formations_, *passes_, rng_, decisionSettings()};
+  DecisionContext context{formations_, *passes_, rng_, decision_settings_};
   const auto carried = kick_commitment_.carriedOver(timing_.cycleIndex(), s.ball_kickable);
   const Intent intent = carried ? *carried : decide(s, context);
   // A continued plan must finish within the kicks left (re-planned from scratch every cycle, a

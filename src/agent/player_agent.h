@@ -62,6 +62,7 @@ class PlayerAgent {
   ActionTiming timing_;
   DebugLog log_;
   ExecutionSettings execution_;
+  DecisionSettings decision_settings_;  // from the options, once
   KickCommitment kick_commitment_;
   std::unique_ptr<learning::PassLearningAgent> learner_;  // midfielders only
   std::unique_ptr<PassSelector> passes_;
