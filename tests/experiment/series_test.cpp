@@ -180,14 +180,18 @@ TEST(PlayGame, StartsEachPlayerOnceTheOneBeforeHasConnected) {
   }
 }
 
-TEST(PlayGame, APlayerThatNeverConnectsHoldsUpNobody) {
+TEST(PlayGame, APlayerThatNeverConnectsHoldsUpNobodyButTheGameDoesNotCount) {
   const TempDir dir;
   PortAllocator ports(defaultFirstPort(), 60000);
   GameSpec spec = fakeGame(dir.path(), 7);
   spec.left.extra_args = spec.right.extra_args = {"--fake-silent-unum", "3"};
   spec.pacing.connect_limit = std::chrono::seconds(30);  // were it waited for, the game would time out (20 s)
-  const GameOutcome outcome = playGame(spec, ports, [] { return false; });
-  EXPECT_EQ(outcome.score.left_score, 7 % 3);
+  try {
+    playGame(spec, ports, [] { return false; });
+    FAIL() << "a game with a player missing was counted";
+  } catch (const GameError& e) {
+    EXPECT_NE(std::string(e.what()).find("only 10 of 11 Alpha players connected"), std::string::npos) << e.what();
+  }
   const std::string left = readTextFile(dir.path() / "game" / "left_players.log");
   EXPECT_EQ(std::count(left.begin(), left.end(), '\n'), 10) << left;
   EXPECT_EQ(left.find("connected as l 3\n"), std::string::npos);

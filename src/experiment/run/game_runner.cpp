@@ -95,6 +95,8 @@ class Game {
 
   // One player after another, each once the one before has its number: the order of the numbers is
   // the order of the start, without pauses longer than a player needs to connect.
+  // A player that never connected is given up on (the others are not held up), but then the game
+  // fails: a game short of a player is not the experiment's game, and the series plays it again.
   void startTeam(const TeamSetup& team, bool right_team, const std::filesystem::path& log) {
     ConnectionWatch watch(log);
     for (int index = 0; index < kPlayersPerTeam; ++index) {
@@ -109,6 +111,10 @@ class Game {
       }
       checkStop();
     }
+    if (const int connected = watch.connected(); connected < kPlayersPerTeam)
+      throw GameError("only " + std::to_string(connected) + " of " + std::to_string(kPlayersPerTeam) + " " +
+                      team.name + " players connected (see " + log.string() +
+                      "); a game short of players does not count");
   }
 
   bool anyPlayerRunning() {

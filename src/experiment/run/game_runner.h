@@ -30,7 +30,8 @@ struct TeamSetup {
 // The server hands out uniform numbers in connection order, and the first team to connect plays on
 // the left: the goalie must be in before its team mates, the left team before the right one. So each
 // player is started once the one before it has its number (it printed "connected as"); a player that
-// has not connected within `connect_limit` is given up on and the next one started.
+// has not connected within `connect_limit` is given up on and the next one started; the game then
+// fails (GameError) once its team is started, since a game short of players must not count.
 struct StartPacing {
   std::chrono::milliseconds connect_limit{10000};
 };
