@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A killed experiment, many times: runs `experiment table1` with the quick settings of
-# `scripts/run.sh --quick` (3 learning games, 2 evaluation games per N in 0,1,3, 60 s halves) once
+# `scripts/run.sh --quick`, a little longer (4 learning games, 3 evaluation games per N in 0,2,4, 60 s halves) once
 # without interruption, then again in another folder, killing it with SIGKILL at KILLS random moments
 # (seeded) and starting it again each time, until it finishes. Then compares the two runs byte for
 # byte: table1.csv, the weights, the checkpoints, the episode logs, the decision logs, and the result
@@ -29,7 +29,7 @@ done
 case "$build" in /*) ;; *) build=$root/$build ;; esac
 case "$out" in /*) ;; *) out=$PWD/$out ;; esac
 table_args=("$@")
-[ ${#table_args[@]} -eq 0 ] && table_args=(--games-learn 3 --games-eval 2 --checkpoints 0,1,3 --half-time 60)
+[ ${#table_args[@]} -eq 0 ] && table_args=(--games-learn 4 --games-eval 3 --checkpoints 0,2,4 --half-time 60)
 experiment=$build/bin/experiment
 [ -x "$experiment" ] || { echo "kill_experiment: $experiment is not built" >&2; exit 1; }
 
@@ -53,14 +53,15 @@ full=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f", e - s }')
 echo "kill_experiment: uninterrupted run took $full s (exit $status)"
 [ "$status" -eq 0 ] || { echo "kill_experiment: the uninterrupted run failed, see $out/uninterrupted.log" >&2; exit 1; }
 
-# Kill moments: uniform in [0.5, 2.5 g] s after each start (seeded), g = the uninterrupted run's time
-# per game. A restart plays its cut game again, so an attempt gets on by about one game on average and
-# the kills spread over the whole run: start-up, learning, checkpoints, evaluations, the report.
+# Kill moments: uniform in [0.5, 1.5 g] s after each start (seeded), g = the uninterrupted run's time
+# per game. A restart plays its cut game again, so an attempt gets on by less than one game on average:
+# all KILLS kills land before the run ends, spread over start-up, learning, checkpoints, evaluations
+# and the report.
 games=$(cat "$out/uninterrupted/learn.csv" "$out"/uninterrupted/eval/*/eval.csv | grep -vc '^game,')
 per_game=$(awk -v t="$full" -v n="$games" 'BEGIN { printf "%.1f", t / n }')
-echo "kill_experiment: $games games, $per_game s per game; kill moments uniform in [0.5, 2.5 x $per_game] s"
+echo "kill_experiment: $games games, $per_game s per game; kill moments uniform in [0.5, 1.5 x $per_game] s"
 echo "attempt,seconds_after_start,outcome" > "$out/kills.csv"
-awk_rng() { awk -v seed="$seed" -v n="$kills" -v g="$per_game" 'BEGIN { srand(seed); for (i = 0; i < n; ++i) printf "%.2f\n", 0.5 + rand() * (2.5 * g - 0.5) }'; }
+awk_rng() { awk -v seed="$seed" -v n="$kills" -v g="$per_game" 'BEGIN { srand(seed); for (i = 0; i < n; ++i) printf "%.2f\n", 0.5 + rand() * (1.5 * g - 0.5) }'; }
 attempt=0
 finished=0
 for moment in $(awk_rng); do
