@@ -11,6 +11,7 @@ add_library(experiment
   run/port_allocator.cpp
   run/connection_watch.cpp
   run/game_runner.cpp
+  run/game_slots.cpp
   util/files.cpp
   results/merge.cpp
   series/progress.cpp
@@ -19,6 +20,8 @@ add_library(experiment
   series/replay_page.cpp
   series/learning_series.cpp
   series/evaluation_series.cpp
+  series/line_log.cpp
+  series/table1_series.cpp
   report/table1.cpp
   report/policy_behaviour.cpp
   report/choice_rewards.cpp

@@ -15,6 +15,7 @@
 #include "experiment/run/interrupt.h"
 #include "experiment/series/evaluation_series.h"
 #include "experiment/series/learning_series.h"
+#include "experiment/series/table1_series.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
@@ -150,12 +151,10 @@ int table1(const Table1Command& c, std::ostream& log) {
   std::vector<int> learn_checkpoints;
   std::copy_if(c.checkpoints.begin(), c.checkpoints.end(), std::back_inserter(learn_checkpoints),
                [](int n) { return n > 0; });
-  log << "table1: learning, " << c.games_learn << " games\n";
   LearningConfig learning = learningConfig(c.out, c.games_learn, c.seed, learn_checkpoints, c.game);
   learning.reward_baseline = c.reward_baseline;
-  runLearning(learning, ports, log);
+  std::vector<PlannedEvaluation> evaluations;
   for (const int n : c.checkpoints) {
-    log << "table1: evaluation of N = " << n << ", " << c.games_eval << " games\n";
     EvaluateCommand e;
     e.game = c.game;
     if (n > 0) e.weights = LearningLayout(c.out).checkpoint(n);
@@ -164,8 +163,9 @@ int table1(const Table1Command& c, std::ostream& log) {
     e.jobs = c.jobs;
     e.seed = c.seed;
     e.temperature = c.eval_temperature;
-    runEvaluation(evaluationConfig(e), ports, log);
+    evaluations.push_back({n, evaluationConfig(e)});
   }
+  runTable1Games(learning, evaluations, c.jobs, ports, log);
   for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "table1: wrote " << file.string() << "\n";
   return 0;
 }

@@ -90,6 +90,7 @@ std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAlloca
         for (int attempt = 1; !outcome; ++attempt) {
           fs::remove_all(dir);
           try {
+            const auto slot = holdSlot(config.slots, should_stop);
             outcome = playGame(seriesGameSpec(config.game, logged_subject, opponent, game, seed, dir), ports, should_stop);
           } catch (const GameInterrupted&) {
             throw;

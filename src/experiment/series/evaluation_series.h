@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiment/results/results_file.h"
+#include "experiment/run/game_slots.h"
 #include "experiment/series/series_settings.h"
 
 namespace pg::experiment {
@@ -21,6 +22,8 @@ struct EvaluationConfig {
   std::uint64_t seed = 1;
   std::optional<double> temperature;  // greedy T; none: the player's default (0.01)
   GameSettings game;
+  // Shared with series that play at the same time (each game holds one); none: `jobs` alone decide.
+  GameSlots* slots = nullptr;
 };
 
 std::string evaluationCsvHeader();

@@ -97,6 +97,7 @@ std::vector<GameRecord> runLearning(const LearningConfig& config, PortAllocator&
   while (hasGame(writer.existing(), next)) ++next;
   Progress progress(config.games, next - 1, log);
   if (next > 1 && next <= config.games) log << "learn: resuming after game " << next - 1 << "\n";
+  if (config.on_game_recorded && next > 1) config.on_game_recorded(next - 1);
   for (int game = next; game <= config.games; ++game) {
     if (restoreSnapshot(layout, game))
       log << "learn: game " << game << " was cut short before; weights and episode logs put back\n";
@@ -129,6 +130,7 @@ std::vector<GameRecord> runLearning(const LearningConfig& config, PortAllocator&
     writer.append(record);
     records.push_back(record);
     progress.gameFinished(record);
+    if (config.on_game_recorded) config.on_game_recorded(game);
   }
   return sortedRecords(records);
 }

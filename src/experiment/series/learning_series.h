@@ -4,6 +4,7 @@
 // that has a row in learn.csv, with the weights and episode logs exactly as they were after it.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct LearningConfig {
   double learning_rate = 0.1;
   std::string reward_baseline;  // none | running_mean for the learners; empty: the player's default
   GameSettings game;
+  // Called after game k's row (and its checkpoint, if any) is written; also for the games an earlier
+  // run finished, so that a resumed table1 knows at once which checkpoints exist.
+  std::function<void(int games_done)> on_game_recorded;
 };
 
 // Folder layout of a learning run.
