@@ -5,11 +5,12 @@
 # It can be stopped (Ctrl-C) and started again: it continues after the last finished game.
 # Usage: scripts/run.sh [--quick] [--jobs J] [--out DIR] [more `experiment table1` options...]
 #   --quick   a few-minute demo: 3 learning games, 2 evaluation games per N in 0,1,3, 60 s halves
-#   --jobs J  evaluation games played at the same time (learning is always one game after another)
+#   --jobs J  games played at the same time (default 2 on two or more cores: the evaluations run
+#             beside the learning games, which are always one after another; same results)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 quick=0
-jobs=1
+jobs=
 out=""
 extra=()
 while [ $# -gt 0 ]; do
@@ -17,7 +18,7 @@ while [ $# -gt 0 ]; do
     --quick) quick=1 ;;
     --jobs) [ $# -ge 2 ] || { echo "run.sh: --jobs needs a number" >&2; exit 2; }; jobs=$2; shift ;;
     --out) [ $# -ge 2 ] || { echo "run.sh: --out needs a folder" >&2; exit 2; }; out=$2; shift ;;
-    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
     *) extra+=("$1") ;;
   esac
   shift
@@ -34,8 +35,9 @@ else
 fi
 case "$out" in /*) ;; *) out="$root/$out" ;; esac
 
-echo "run: experiment table1 --out $out --jobs $jobs ${args[*]} ${extra[*]}"
-"$root/build/bin/experiment" table1 --out "$out" --jobs "$jobs" "${args[@]}" "${extra[@]}"
+[ -n "$jobs" ] && args+=(--jobs "$jobs")
+echo "run: experiment table1 --out $out ${args[*]} ${extra[*]}"
+"$root/build/bin/experiment" table1 --out "$out" "${args[@]}" "${extra[@]}"
 
 echo
 echo "Outputs in $out:"

@@ -1,6 +1,8 @@
 // The experiment command line: defaults, and clear errors with a usage line for bad input.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <sstream>
 
 #include "experiment/cli/command_line.h"
@@ -48,7 +50,7 @@ TEST(CommandLine, Table1Defaults) {
   ASSERT_TRUE(t) << errorOf(c);
   EXPECT_EQ(t->games_learn, 50);
   EXPECT_EQ(t->games_eval, 30);
-  EXPECT_EQ(t->jobs, 1);
+  EXPECT_EQ(t->jobs, std::thread::hardware_concurrency() >= 2 ? 2 : 1);  // evaluations beside the learning
   EXPECT_EQ(t->checkpoints, (std::vector<int>{0, 5, 10, 30, 50}));
   // The paper's base team by default; another profile by name or as a file.
   EXPECT_EQ(t->game.profile, "/opt/pg/conf/profiles/uva2003.conf");
@@ -67,6 +69,7 @@ TEST(CommandLine, AblationDefaults) {
   const auto* a = std::get_if<AblationCommand>(&c);
   ASSERT_TRUE(a) << errorOf(c);
   EXPECT_EQ(a->profile_name, "uva2003");
+  EXPECT_EQ(a->jobs, std::thread::hardware_concurrency() >= 2 ? 2 : 1);  // N = 0 beside the learning
   EXPECT_EQ(a->game.profile, "/opt/pg/conf/profiles/uva2003.conf");
   EXPECT_EQ(a->other_name, "passgrad");
   EXPECT_EQ(a->other_profile, "/opt/pg/conf/profiles/passgrad.conf");

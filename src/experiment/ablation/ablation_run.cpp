@@ -7,6 +7,7 @@
 #include "experiment/report/run_report.h"
 #include "experiment/series/evaluation_series.h"
 #include "experiment/series/learning_series.h"
+#include "experiment/series/table1_series.h"
 #include "experiment/util/files.h"
 
 namespace pg::experiment {
@@ -42,7 +43,6 @@ void runVariant(const AblationConfig& config, const AblationVariant& v, PortAllo
   GameSettings game = config.game;
   game.profile = dir / "profile.conf";
 
-  log << "ablation: " << label << ", learning (" << config.games_learn << " games)\n";
   LearningConfig learning;
   learning.out = dir;
   learning.games = config.games_learn;
@@ -50,16 +50,12 @@ void runVariant(const AblationConfig& config, const AblationVariant& v, PortAllo
   learning.checkpoints = {config.checkpoint};
   learning.reward_baseline = v.reward_baseline;
   learning.game = game;
-  runLearning(learning, ports, log);
-  if (!v.same_n0_as) {
-    log << "ablation: " << label << ", evaluation of N = 0 (" << config.games_eval << " games)\n";
-    runEvaluation(evaluation(config, game, evaluationFolder(dir, 0), std::nullopt), ports, log);
-  }
-  log << "ablation: " << label << ", evaluation of N = " << config.checkpoint << " (" << config.games_eval
-      << " games)\n";
-  runEvaluation(evaluation(config, game, evaluationFolder(dir, config.checkpoint),
-                           LearningLayout(dir).checkpoint(config.checkpoint)),
-                ports, log);
+  std::vector<PlannedEvaluation> evaluations;
+  if (!v.same_n0_as) evaluations.push_back({0, evaluation(config, game, evaluationFolder(dir, 0), std::nullopt)});
+  evaluations.push_back({config.checkpoint, evaluation(config, game, evaluationFolder(dir, config.checkpoint),
+                                                       LearningLayout(dir).checkpoint(config.checkpoint))});
+  // As in table1: with jobs > 1 the random-pass games (N = 0) run beside the learning games.
+  runTable1Games(learning, evaluations, config.jobs, ports, log, "ablation: " + label);
 }
 
 }  // namespace

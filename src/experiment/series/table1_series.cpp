@@ -43,11 +43,11 @@ class LearningGate {
 };
 
 void runInOrder(const LearningConfig& learning, const std::vector<PlannedEvaluation>& evaluations,
-                PortAllocator& ports, std::ostream& log) {
-  log << "table1: learning, " << learning.games << " games\n";
+                PortAllocator& ports, std::ostream& log, const std::string& heading) {
+  log << heading << ": learning, " << learning.games << " games\n";
   runLearning(learning, ports, log);
   for (const auto& planned : evaluations) {
-    log << "table1: evaluation of N = " << planned.n << ", " << planned.evaluation.games << " games\n";
+    log << heading << ": evaluation of N = " << planned.n << ", " << planned.evaluation.games << " games\n";
     runEvaluation(planned.evaluation, ports, log);
   }
 }
@@ -55,8 +55,8 @@ void runInOrder(const LearningConfig& learning, const std::vector<PlannedEvaluat
 }  // namespace
 
 void runTable1Games(LearningConfig learning, std::vector<PlannedEvaluation> evaluations, int jobs,
-                    PortAllocator& ports, std::ostream& log) {
-  if (jobs <= 1) return runInOrder(learning, evaluations, ports, log);
+                    PortAllocator& ports, std::ostream& log, const std::string& heading) {
+  if (jobs <= 1) return runInOrder(learning, evaluations, ports, log, heading);
   GameSlots slots(jobs);
   SharedLog shared(log);
   LearningGate gate;
@@ -67,7 +67,7 @@ void runTable1Games(LearningConfig learning, std::vector<PlannedEvaluation> eval
   std::exception_ptr learning_error, evaluation_error;
   {
     LineLog out(shared, "");
-    out << "table1: learning, " << learning.games << " games, with the evaluations beside it (" << jobs
+    out << heading << ": learning, " << learning.games << " games, with the evaluations beside it (" << jobs
         << " games at a time)\n";
     std::jthread learner([&, slot = std::move(learning_slot)]() mutable {
       LineLog learn_log(shared, "[learn] ");
@@ -82,7 +82,7 @@ void runTable1Games(LearningConfig learning, std::vector<PlannedEvaluation> eval
     try {
       for (auto& planned : evaluations) {
         if (!gate.waitFor(planned.n)) break;  // the learning stopped short: its error is thrown below
-        out << "table1: evaluation of N = " << planned.n << ", " << planned.evaluation.games << " games\n";
+        out << heading << ": evaluation of N = " << planned.n << ", " << planned.evaluation.games << " games\n";
         planned.evaluation.slots = &slots;
         planned.evaluation.jobs = jobs;
         LineLog eval_log(shared, "[eval N=" + std::to_string(planned.n) + "] ");

@@ -6,6 +6,7 @@
 // at once and a slot the learning leaves is taken by an evaluation game at once. Each game is the
 // same seeded game in either order (synch mode), so the results do not depend on jobs.
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "experiment/series/evaluation_series.h"
@@ -18,8 +19,9 @@ struct PlannedEvaluation {
   EvaluationConfig evaluation;  // its weights are those of checkpoint n
 };
 
-// Plays every missing game; throws as the series do (a learning failure first).
+// Plays every missing game; throws as the series do (a learning failure first). `heading` leads the
+// lines that say which series starts ("table1: learning, 50 games"); an ablation variant is one too.
 void runTable1Games(LearningConfig learning, std::vector<PlannedEvaluation> evaluations, int jobs,
-                    PortAllocator& ports, std::ostream& log);
+                    PortAllocator& ports, std::ostream& log, const std::string& heading = "table1");
 
 }  // namespace pg::experiment
