@@ -21,9 +21,11 @@ Prints one line per game and, per build, the median of every column; --csv FILE 
 
 Usage: bench/experiment/game_overhead.py --build A=/path/to/build --build B=build [--games 5]
                                          [--rounds 2] [--half-time S] [--work DIR] [--keep] [--csv FILE]
+                                         [--args LABEL=ARGS]
 """
 import argparse
 import os
+import shlex
 import shutil
 import statistics
 import subprocess
@@ -152,6 +154,9 @@ def main():
     ap.add_argument("--work", help="folder for the series (default: a temporary one)")
     ap.add_argument("--keep", action="store_true", help="keep the series folders")
     ap.add_argument("--csv", help="write every game's breakdown to this CSV file")
+    ap.add_argument("--args", action="append", default=[],
+                    help="LABEL=ARGS: more `experiment evaluate` arguments for that build only, e.g. "
+                         "new='--profile passgrad' to play the same team as a build from before the profiles")
     args = ap.parse_args()
     if args.games < 1 or args.rounds < 1:
         ap.error("--games and --rounds must be at least 1")
@@ -166,6 +171,12 @@ def main():
         if not os.access(exe, os.X_OK):
             ap.error(f"{exe} is not built")
         builds.append((label, exe))
+    extra = {}
+    for a in args.args:
+        label, sep, more = a.partition("=")
+        if not sep or label not in [b[0] for b in builds]:
+            ap.error(f"--args needs LABEL=ARGS with the label of a --build, not '{a}'")
+        extra[label] = shlex.split(more)
 
     work = os.path.abspath(args.work) if args.work else tempfile.mkdtemp(prefix="passgrad-overhead-")
     os.makedirs(work, exist_ok=True)
@@ -185,6 +196,7 @@ def main():
                 cmd = [exe, "evaluate", "--weights", "none", "--games", str(args.games), "--out", out]
                 if args.half_time:
                     cmd += ["--half-time", str(args.half_time)]
+                cmd += extra.get(label, [])
                 with open(os.path.join(work, f"{label}_r{r}.log"), "w") as log:
                     watches, began, ended, _ = watch_series(cmd, os.path.dirname(os.path.dirname(exe)), out,
                                                             args.games, args.poll, log)
