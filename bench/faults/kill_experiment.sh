@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # A killed experiment, many times: runs `experiment table1` with the quick settings of
-# `scripts/run.sh --quick`, a little longer (4 learning games, 3 evaluation games per N in 0,2,4, 60 s halves) once
-# without interruption, then again in another folder, killing it with SIGKILL at KILLS random moments
-# (seeded) and starting it again each time, until it finishes. Then compares the two runs byte for
-# byte: table1.csv, the weights, the checkpoints, the episode logs, the decision logs, and the result
-# CSVs without their wall-clock column. Seeded games on our server repeat exactly, so any difference
-# is a resume bug. Prints the kill moments, what each restart said, and the verdict (exit 0 = same).
+# `scripts/run.sh --quick`, a little longer (4 learning games, 3 evaluation games per N in 0,2,4,
+# 60 s halves) once without interruption, then again in another folder, killing it with SIGKILL at
+# KILLS random moments (seeded) and starting it again each time, until it finishes. Then compares the
+# two runs byte for byte: table1.csv, the weights, the checkpoints, the episode logs, the decision
+# logs, and the result CSVs without their wall-clock column (rows sorted). Seeded games on our server
+# repeat exactly, so any difference is a resume bug. Prints the kill moments, what each restart said,
+# and the verdict (exit 0 = same).
 #
-# Usage: bench/faults/kill_experiment.sh [--build DIR] [--out DIR] [--kills N] [--seed N]
+# Usage: bench/faults/kill_experiment.sh [--build DIR] [--out DIR] [--kills N] [--seed N] [--jobs J]
 #                                        [experiment table1 options instead of the quick ones...]
+#   --jobs   games at a time in both runs (default: table1's, 2 on two cores: the evaluations run
+#            beside the learning games, so kills also land while both series are playing)
 #   --out    work folder (default runs/kill-experiment): OUT/uninterrupted, OUT/killed, OUT/kills.csv
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -16,13 +19,15 @@ build=$root/build
 out=$root/runs/kill-experiment
 kills=20
 seed=1
+jobs=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build=${2:?}; shift 2 ;;
     --out) out=${2:?}; shift 2 ;;
     --kills) kills=${2:?}; shift 2 ;;
     --seed) seed=${2:?}; shift 2 ;;
-    --help) sed -n 2,13p "$0"; exit 0 ;;
+    --jobs) jobs=(--jobs "${2:?}"); shift 2 ;;
+    --help) sed -n 2,15p "$0"; exit 0 ;;
     *) break ;;
   esac
 done
@@ -39,7 +44,7 @@ child=
 trap '[ -n "$child" ] && kill -KILL "$child" 2>/dev/null; exit 130' INT TERM
 
 run_table() {  # DIR: one attempt in the background; sets $child
-  "$experiment" table1 --out "$1" --seed "$seed" --jobs 1 "${table_args[@]}" >> "$1.log" 2>&1 &
+  "$experiment" table1 --out "$1" --seed "$seed" "${jobs[@]}" "${table_args[@]}" >> "$1.log" 2>&1 &
   child=$!
 }
 
@@ -57,8 +62,12 @@ echo "kill_experiment: uninterrupted run took $full s (exit $status)"
 # per game. A restart plays its cut game again, so an attempt gets on by less than one game on average:
 # all KILLS kills land before the run ends, spread over start-up, learning, checkpoints, evaluations
 # and the report.
+# g is a game's own length (its wall_seconds, the mean over the run), not the run's time per game:
+# with two games at a time the run ends a game every g/2 s, but each one still takes g.
 games=$(cat "$out/uninterrupted/learn.csv" "$out"/uninterrupted/eval/*/eval.csv | grep -vc '^game,')
-per_game=$(awk -v t="$full" -v n="$games" 'BEGIN { printf "%.1f", t / n }')
+per_game=$(cat "$out/uninterrupted/learn.csv" "$out"/uninterrupted/eval/*/eval.csv |
+  awk -F, '/^game,/ { for (i = 1; i <= NF; ++i) if ($i == "wall_seconds") col = i; next }
+           { sum += $col; n += 1 } END { printf "%.1f", (n > 0 ? sum / n : 1) }')
 echo "kill_experiment: $games games, $per_game s per game; kill moments uniform in [0.5, 1.5 x $per_game] s"
 echo "attempt,seconds_after_start,outcome" > "$out/kills.csv"
 awk_rng() { awk -v seed="$seed" -v n="$kills" -v g="$per_game" 'BEGIN { srand(seed); for (i = 0; i < n; ++i) printf "%.2f\n", 0.5 + rand() * (1.5 * g - 0.5) }'; }
@@ -103,7 +112,8 @@ compare() {  # RELATIVE-PATH [csv-without-wall]
     local col
     col=$(head -n 1 "$a" | tr ',' '\n' | grep -n '^wall_seconds$' | cut -d: -f1)
     if [ -n "$col" ]; then
-      cmp -s <(cut -d, -f"$col" --complement "$a") <(cut -d, -f"$col" --complement "$b") && return 0
+      # Sorted: games played two at a time append their rows in the order they end.
+      cmp -s <(cut -d, -f"$col" --complement "$a" | sort) <(cut -d, -f"$col" --complement "$b" | sort) && return 0
     else
       cmp -s "$a" "$b" && return 0
     fi
