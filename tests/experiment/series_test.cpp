@@ -16,21 +16,12 @@
 #include "experiment/report/policy_behaviour.h"
 #include "experiment/series/learning_series.h"
 #include "experiment/util/files.h"
+#include "fake_settings.h"
 #include "temp_dir.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
 namespace {
-
-GameSettings fakeSettings(const fs::path& root) {
-  GameSettings s;
-  s.server = EXPERIMENT_FAKE_SERVER;
-  s.player = EXPERIMENT_FAKE_PLAYER;
-  s.working_dir = root;
-  s.half_time = 10.0;
-  s.timeout = std::chrono::seconds(20);
-  return s;
-}
 
 GameSpec fakeGame(const fs::path& dir, std::uint64_t seed) {
   GameSpec spec;

@@ -16,6 +16,7 @@
 #include "experiment/series/line_log.h"
 #include "experiment/series/table1_series.h"
 #include "experiment/util/files.h"
+#include "fake_settings.h"
 #include "temp_dir.h"
 
 namespace pg::experiment {
@@ -83,16 +84,6 @@ TEST(LineLog, LinesOfSeriesWritingAtOnceNeverMix) {
     EXPECT_EQ(std::stoi(m[3]), next++) << line;  // each series' lines in its own order
   }
   EXPECT_EQ(count, 1002);
-}
-
-GameSettings fakeSettings(const fs::path& root) {
-  GameSettings s;
-  s.server = EXPERIMENT_FAKE_SERVER;
-  s.player = EXPERIMENT_FAKE_PLAYER;
-  s.working_dir = root;
-  s.half_time = 10.0;
-  s.timeout = std::chrono::seconds(20);
-  return s;
 }
 
 std::pair<LearningConfig, std::vector<PlannedEvaluation>> fakeTable1(const fs::path& run, const fs::path& root) {

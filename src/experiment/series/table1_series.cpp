@@ -1,5 +1,6 @@
 #include "experiment/series/table1_series.h"
 
+#include <algorithm>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
