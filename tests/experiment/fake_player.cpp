@@ -16,6 +16,8 @@
 #include <string>
 #include <thread>
 
+#include "scheduling_note.h"
+
 namespace {
 
 bool portFree(int port) {
@@ -58,6 +60,8 @@ int main(int argc, char** argv) {
   // The runner starts the next player once this one says so, as the real player does after the init
   // reply. One write, so that the team's lines do not interleave.
   std::cerr << ("player: connected as " + std::string(1, side) + " " + std::to_string(unum) + "\n") << std::flush;
+  if (options.count("--log-dir"))
+    pg::experiment::testing::writeSchedulingNote(options["--log-dir"], std::string("player_") + side + std::to_string(unum));
 
   if (options["--policy"] == "learn" && unum >= 6 && unum <= 9) {
     const std::filesystem::path dir = options.at("--weights");

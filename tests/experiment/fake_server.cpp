@@ -19,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include "scheduling_note.h"
+
 int main(int argc, char** argv) {
   std::map<std::string, std::string> options;
   for (int i = 1; i < argc; ++i) {
@@ -31,6 +33,7 @@ int main(int argc, char** argv) {
   const long seed = std::stol(options.at("player::random_seed"));
   const bool hang = options["fake::hang"] == "true";
   const bool crash = options.count("fake::crash_seed") && std::stol(options["fake::crash_seed"]) == seed;
+  pg::experiment::testing::writeSchedulingNote(dir, "server");
 
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
   sockaddr_in address{};

@@ -1,6 +1,7 @@
 // The game runner and the series, end to end with stand-in server and player programs: scores,
 // timeouts, interruption, sides, resuming a killed learning run without losing or doubling anything.
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 
 #include <fstream>
@@ -202,6 +203,30 @@ TEST(PlayGame, ReadsTheScoreFromTheGameLog) {
   EXPECT_EQ(outcome.players_killed, 0);
   ASSERT_TRUE(outcome.rcg);
   EXPECT_NE(readTextFile(dir.path() / "game" / "server.log").find("22 players"), std::string::npos);
+}
+
+// The players are SCHED_BATCH (GameSpec::batch_scheduled_players); the server keeps our policy.
+TEST(PlayGame, ThePlayersAreBatchScheduledAndTheServerIsNot) {
+  const std::string ours = "policy=" + std::to_string(::sched_getscheduler(0)) + "\n";
+  const std::string batch = "policy=" + std::to_string(SCHED_BATCH) + "\n";
+  ASSERT_NE(ours, batch) << "run the test with the default policy";
+  for (const bool batch_players : {true, false}) {
+    const TempDir dir;
+    PortAllocator ports(defaultFirstPort(), 60000);
+    GameSpec spec = fakeGame(dir.path(), 7);
+    spec.batch_scheduled_players = batch_players;
+    spec.left.extra_args = spec.right.extra_args = {"--log-dir", spec.out_dir.string()};
+    playGame(spec, ports, [] { return false; });
+    const fs::path notes = spec.out_dir / "scheduling";
+    EXPECT_EQ(readTextFile(notes / "server.txt"), ours);
+    int players = 0;
+    for (const auto& entry : fs::directory_iterator(notes)) {
+      if (entry.path().filename() == "server.txt") continue;
+      ++players;
+      EXPECT_EQ(readTextFile(entry.path()), batch_players ? batch : ours) << entry.path();
+    }
+    EXPECT_EQ(players, 22);
+  }
 }
 
 TEST(PlayGame, TimeoutStopsEverything) {

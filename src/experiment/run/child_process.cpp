@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/syscall.h>
@@ -32,6 +33,7 @@ struct PreparedExec {
   std::vector<std::string> env_storage;
   std::vector<char*> argv;
   std::vector<char*> envp;
+  bool batch_scheduling = false;
 };
 
 PreparedExec prepare(const LaunchSpec& spec) {
@@ -50,6 +52,7 @@ PreparedExec prepare(const LaunchSpec& spec) {
   p.argv.push_back(nullptr);
   for (auto& e : p.env_storage) p.envp.push_back(e.data());
   p.envp.push_back(nullptr);
+  p.batch_scheduling = spec.batch_scheduling;
   return p;
 }
 
@@ -57,6 +60,11 @@ PreparedExec prepare(const LaunchSpec& spec) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
   ::setpgid(0, 0);
+  // Only a matter of speed: where the kernel refuses it, the child runs with the default policy.
+  if (p.batch_scheduling) {
+    const sched_param no_priority{};
+    ::sched_setscheduler(0, SCHED_BATCH, &no_priority);
+  }
   if (!p.working_dir.empty() && ::chdir(p.working_dir.c_str()) != 0) {
     const int error = errno;
     [[maybe_unused]] const ssize_t ignored = ::write(error_pipe, &error, sizeof error);

@@ -18,6 +18,9 @@ struct LaunchSpec {
   std::filesystem::path output;                            // stdout and stderr are appended here
   std::vector<std::pair<std::string, std::string>> env;    // set on top of our environment
   std::filesystem::path working_dir;                       // empty: ours
+  // SCHED_BATCH (same nice level, no privilege needed): once woken, it waits for the running process
+  // to sleep or use up its time slice instead of preempting it.
+  bool batch_scheduling = false;
 };
 
 class ChildProcess {

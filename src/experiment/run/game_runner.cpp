@@ -103,7 +103,9 @@ class Game {
       // Counted afresh for each player: one that never connected does not hold up the others.
       const int target = watch.connected() + 1;
       const auto args = playerArguments(team, ports_.playerPort(), index, teamSeed(spec_.seed, right_team));
-      players_.emplace_back(LaunchSpec{spec_.player, args, log, {}, spec_.working_dir});
+      LaunchSpec launch{spec_.player, args, log, {}, spec_.working_dir};
+      launch.batch_scheduling = spec_.batch_scheduled_players;
+      players_.emplace_back(launch);
       const auto limit = Clock::now() + spec_.pacing.connect_limit;
       while (!watch.waitFor(target, players_.back(), milliseconds(200))) {
         checkStop();

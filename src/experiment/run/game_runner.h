@@ -53,6 +53,15 @@ struct GameSpec {
   int game_log_compression = 0;
   // server::text_logging: the .rcl of every command (series games delete it unless asked to keep it).
   bool text_log = true;
+  // The players as SCHED_BATCH. In synch mode the server sends each player its sensors and its
+  // (think) in one burst per cycle; a player woken by the first datagram used to preempt the server
+  // there, in the middle of the burst (33 000 involuntary context switches of the server in a game,
+  // 1 600 with batch players; the players' own voluntary switches fell from 179 000 to 155 000).
+  // Measured (2026-12-18, 10 evaluation games, --jobs 2, the same server and player, two rounds
+  // each): 66.3 and 66.5 s with batch players, 71.3 and 71.9 s without. Keeping each of two games on
+  // its own core as well was tried and gave 71.0 and 71.5 s: the kernel balances the two games' load
+  // better than a fixed split. A synch-mode game plays the same whatever the scheduling.
+  bool batch_scheduled_players = true;
 };
 
 struct GameOutcome {
