@@ -56,11 +56,16 @@ class Scanner {
     return i_ >= text_.size();
   }
 
+  // Fills `e` afresh; only the arguments it reads are reset (clearing a whole Entry for each of a
+  // message's 16 entries was a seventh of the scan).
   bool entry(Entry& e) {
+    e.count = 0;
     if (!take('(') || !atom(e.name)) return false;
     while (!take(')')) {
       if (e.count == static_cast<int>(e.args.size())) return false;
       Arg& a = e.args[static_cast<std::size_t>(e.count++)];
+      a.list = false;
+      a.count = 0;
       if (take('(')) {
         a.list = true;
         while (!take(')')) {
@@ -206,8 +211,8 @@ bool scanSenseBody(std::string_view text, BodySense& out) {
   if (!t) return false;
   out = BodySense{};
   out.time = static_cast<int>(*t);
+  Entry e;
   while (!in.take(')')) {
-    Entry e;
     if (!in.entry(e) || !apply(e, out)) return false;
   }
   return in.atEnd();

@@ -119,13 +119,13 @@ PoseEstimate refine(PoseEstimate start, std::span<const FlagObservation> flags, 
       gradient += jd * rd / (sd * sd);
       // direction residual
       const double predicted = std::atan2(dy, dx) - x(2);
-      const double ra = std::remainder(f.dir * kRadPerDeg - predicted, 2.0 * std::numbers::pi);
+      const double ra = wrapRadians(f.dir * kRadPerDeg - predicted);
       const Eigen::Vector3d ja(dy / r2, -dx / r2, -1.0);
       normal += ja * ja.transpose() / (kDirSigmaRad * kDirSigmaRad);
       gradient += ja * ra / (kDirSigmaRad * kDirSigmaRad);
     }
     if (line_head) {
-      const double rh = std::remainder(line_head->radians() - x(2), 2.0 * std::numbers::pi);
+      const double rh = wrapRadians(line_head->radians() - x(2));
       normal(2, 2) += 1.0 / (line_sigma * line_sigma);
       gradient(2) += rh / (line_sigma * line_sigma);
     }

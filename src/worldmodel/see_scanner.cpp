@@ -81,7 +81,13 @@ struct Object {
   bool kicked = false;
 };
 
+// Fills `o` afresh; the parts it does not read keep old values, which nothing reads past the counts
+// (clearing a whole Object for each of a see's 40-odd objects cost a twentieth of the scan).
 bool readObject(Scanner& in, Object& o) {
+  o.name_count = 0;
+  o.count = 0;
+  o.tackling = false;
+  o.kicked = false;
   if (!in.take('(') || !in.take('(')) return false;
   while (!in.take(')')) {
     if (o.name_count == static_cast<int>(o.name.size())) return false;
@@ -243,8 +249,8 @@ bool scanSee(std::string_view text, VisualObservation& out) {
   out.ball.reset();
   out.players.clear();
   int landmark_hint = 0;
+  Object o;
   while (!in.take(')')) {
-    Object o;
     if (!readObject(in, o) || !addObject(o, out, landmark_hint)) return false;
   }
   in.skipSpace();
