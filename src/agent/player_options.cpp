@@ -1,11 +1,12 @@
 #include "agent/player_options.h"
 
 #include <boost/program_options.hpp>
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+
+#include "common/params/profile_names.h"
 
 namespace pg {
 namespace po = boost::program_options;
@@ -77,20 +78,14 @@ std::string resolve(const std::string& path, const std::string& root) {
 // A profile name is looked up as conf/profiles/NAME.conf; a value with a '/' or ending in .conf is a file.
 std::variant<std::string, OptionsError> profileFile(const std::string& profile, const std::string& root) {
   namespace fs = std::filesystem;
-  const bool is_file = profile.find('/') != std::string::npos || fs::path(profile).extension() == ".conf";
-  const std::string path = resolve(is_file ? profile : "conf/profiles/" + profile + ".conf", root);
+  const bool is_file = namesProfileFile(profile);
+  const std::string path = resolve(is_file ? profile : profileRelativePath(profile).string(), root);
   std::error_code ec;
   if (fs::is_regular_file(path, ec)) return path;
   if (is_file) return fail("cannot open profile file '" + path + "'");
-  std::string known;
   fs::path folder = fs::path(path).parent_path();
   if (!fs::is_directory(folder, ec) && !root.empty()) folder = fs::path(root) / "conf" / "profiles";
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder, ec))
-    if (entry.path().extension() == ".conf") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  return fail("unknown profile '" + profile + "' (no " + path + "; profiles: " + (known.empty() ? "none" : known) + ")");
+  return fail("unknown profile '" + profile + "' (no " + path + "; profiles: " + profilesIn(folder) + ")");
 }
 
 // The profile's own settings, checked to be complete: a profile is a full description of a base team.

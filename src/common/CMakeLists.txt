@@ -5,6 +5,7 @@ add_library(common
   params/server_param.cpp
   params/player_param.cpp
   params/player_type.cpp
+  params/profile_names.cpp
   field/landmarks.cpp
   protocol/play_mode.cpp
 )

@@ -1,11 +1,10 @@
 #include "experiment/series/profile_file.h"
 
-#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <stdexcept>
-#include <vector>
 
+#include "common/params/profile_names.h"
 #include "experiment/util/files.h"
 
 namespace pg::experiment {
@@ -13,23 +12,16 @@ namespace fs = std::filesystem;
 
 fs::path profilePath(const std::string& name_or_file, const fs::path& root) {
   if (name_or_file.empty()) throw std::runtime_error("--profile must not be empty");
-  const bool is_file = name_or_file.find('/') != std::string::npos || fs::path(name_or_file).extension() == ".conf";
-  if (is_file) return fs::absolute(name_or_file).lexically_normal();
-  return root / "conf" / "profiles" / (name_or_file + ".conf");
+  if (namesProfileFile(name_or_file)) return fs::absolute(name_or_file).lexically_normal();
+  return root / profileRelativePath(name_or_file);
 }
 
 void requireProfile(const fs::path& profile) {
   std::error_code error;
   if (fs::is_regular_file(profile, error)) return;
   const fs::path folder = profile.parent_path();
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder, error))
-    if (entry.path().extension() == ".conf") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  std::string known;
-  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
   throw std::runtime_error("unknown profile: no file " + profile.string() + " (profiles in " + folder.string() +
-                           ": " + (known.empty() ? "none" : known) + ")");
+                           ": " + profilesIn(folder) + ")");
 }
 
 std::string profileFingerprint(const fs::path& profile) {
