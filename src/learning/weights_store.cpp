@@ -68,7 +68,7 @@ std::string formatWeights(const WeightsRecord& record) {
   std::ostringstream out;
   out << "passgrad-weights " << kWeightsFileVersion << "\n";
   out << "# pass-selection weights w1..w5 of one midfielder (U1 pass course, U2 nearest opponent,\n"
-         "# U3 crowding, U4 attack, U5 certainty); see shared/spec/method.md\n";
+         "# U3 crowding, U4 attack, U5 certainty); see docs/method.md\n";
   out << "unum " << record.unum << "\n";
   out << "weights";
   for (double w : record.weights) out << ' ' << shortestText(w);

@@ -7,7 +7,8 @@
 // player.) The file was first written by a4d07ed, whose only base team is today's profile passgrad,
 // and the profiles, the viewer's logs and the faster runner still reproduced it (ad50dc0); it was
 // written again when each team got one seed (players draw from seed + 7919 * unum), which changes the
-// random streams on purpose.
+// random streams on purpose, and when the weights' digests began to leave out comment lines (the
+// weights file's comment changed; the rest of each file still gave the old digests).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <zlib.h>
@@ -62,13 +63,14 @@ std::string showRecords(const std::string& log) {
   return shows;
 }
 
-// A weights file without its recent_rewards line: the running-mean baseline's window came later, and
-// no rule of play reads it unless reward_baseline = running_mean.
+// A weights file without its recent_rewards line (the running-mean baseline's window came later, and
+// no rule of play reads it unless reward_baseline = running_mean) and without its comment lines
+// (what they say has changed; nothing reads them).
 std::string withoutRecentRewards(const std::string& text) {
   std::istringstream in(text);
   std::string kept;
   for (std::string line; std::getline(in, line);)
-    if (line.rfind("recent_rewards", 0) != 0) kept += line + "\n";
+    if (line.rfind("recent_rewards", 0) != 0 && line.rfind('#', 0) != 0) kept += line + "\n";
   return kept;
 }
 
