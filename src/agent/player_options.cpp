@@ -84,7 +84,7 @@ std::variant<std::string, OptionsError> profileFile(const std::string& profile, 
   if (fs::is_regular_file(path, ec)) return path;
   if (is_file) return fail("cannot open profile file '" + path + "'");
   fs::path folder = fs::path(path).parent_path();
-  if (!fs::is_directory(folder, ec) && !root.empty()) folder = fs::path(root) / "conf" / "profiles";
+  if (!fs::is_directory(folder, ec) && !root.empty()) folder = (fs::path(root) / profileRelativePath(profile)).parent_path();
   return fail("unknown profile '" + profile + "' (no " + path + "; profiles: " + profilesIn(folder) + ")");
 }
 

@@ -66,7 +66,7 @@ std::string showRecords(const std::string& log) {
 // A weights file without its recent_rewards line (the running-mean baseline's window came later, and
 // no rule of play reads it unless reward_baseline = running_mean) and without its comment lines
 // (what they say has changed; nothing reads them).
-std::string withoutRecentRewards(const std::string& text) {
+std::string weightsWithoutUnreadLines(const std::string& text) {
   std::istringstream in(text);
   std::string kept;
   for (std::string line; std::getline(in, line);)
@@ -94,7 +94,7 @@ std::map<std::string, std::string> digests(const fs::path& out) {
       // made from the same decisions and episodes.
       d[name] = hex(fnv1a(readTextFile(path)));
     } else if (path.extension() == ".weights" && path.parent_path().filename() == "weights") {
-      d[name] = hex(fnv1a(withoutRecentRewards(readTextFile(path))));
+      d[name] = hex(fnv1a(weightsWithoutUnreadLines(readTextFile(path))));
     }
   }
   return d;
