@@ -16,7 +16,9 @@ struct KnownPlayer {
   int last_seen_cycle = 0;
   bool goalie = false;
   // -1: unknown, not within the horizon, or not computed: situationFrom estimates teammates' intercepts
-  // only where the decision compares them (play on or drop ball, ball known and not kickable by self).
+  // only where the decision compares them (play on or drop ball, ball known and not kickable by self),
+  // and only up to one cycle short of self_intercept_cycles when that is known (a slower teammate
+  // does not change the choice).
   int intercept_cycles = -1;
 };
 

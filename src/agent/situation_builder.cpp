@@ -1,5 +1,7 @@
 #include "agent/situation_builder.h"
 
+#include <algorithm>
+
 namespace pg {
 namespace {
 
@@ -51,18 +53,27 @@ Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_p
   // choice of who goes for the ball (selfInterceptsBall) reads it.
   const bool intercepts_read =
       (s.mode == PlayMode::PlayOn || s.mode == PlayMode::DropBall) && s.ball_known && !s.ball_kickable;
+  // That choice only asks whether a teammate is faster than we are (ties go to us), so once we have
+  // an estimate a teammate's looks no further than one cycle short of it: a teammate who needs longer
+  // gets -1, which that choice treats the same as any estimate no shorter than ours.
+  const int teammate_horizon =
+      s.self_intercept_cycles >= 0 ? std::max(s.self_intercept_cycles - 1, 0) : kInterceptHorizon;
   const auto known_enough = [&](const Player* p) {
     if (p == nullptr) return false;
     const double confidence = p->confidence(now);
     return confidence > 0.0 && confidence >= known_player_confidence;
   };
-  for (const Player* p : wm.teammates()) {
+  const auto teammates = wm.teammates();
+  const auto opponents = wm.opponents();
+  s.teammates.reserve(teammates.size());
+  s.opponents.reserve(opponents.size());
+  for (const Player* p : teammates) {
     if (!known_enough(p)) continue;
     KnownPlayer k = known(*p);
-    if (intercepts_read) k.intercept_cycles = wm.playerIntercept(*p).cycles;
+    if (intercepts_read) k.intercept_cycles = wm.playerIntercept(*p, teammate_horizon).cycles;
     s.teammates.push_back(k);
   }
-  for (const Player* p : wm.opponents())
+  for (const Player* p : opponents)
     if (known_enough(p)) s.opponents.push_back(known(*p));
   return s;
 }
@@ -72,6 +83,8 @@ learning::WorldView worldViewFrom(const Situation& s) {
   v.current_cycle = s.cycle;
   v.self_unum = s.self_unum;
   v.self_position = s.self_pos;
+  v.teammates.reserve(s.teammates.size());  // one allocation each, not one per doubling
+  v.opponents.reserve(s.opponents.size());
   for (const KnownPlayer& k : s.teammates) v.teammates.push_back(seen(k));
   for (const KnownPlayer& k : s.opponents) v.opponents.push_back(seen(k));
   return v;

@@ -24,9 +24,13 @@ struct InterceptResult {
   Vec2 ball_pos = Vec2::Zero();// where the ball is at that cycle
 };
 
-// Cycles until a player described by `who` can control the ball at (ball_pos, ball_vel).
+// The cycles an estimate looks ahead unless told otherwise.
+inline constexpr int kInterceptHorizon = 60;
+
+// Cycles until a player described by `who` can control the ball at (ball_pos, ball_vel). The cycles
+// are tried in order, so a shorter max_cycles gives the same answer wherever the answer is within it.
 InterceptResult estimateIntercept(const InterceptInput& who, const PlayerType& type, const ServerParam& sp,
-                                  const Vec2& ball_pos, const Vec2& ball_vel, int max_cycles = 60);
+                                  const Vec2& ball_pos, const Vec2& ball_vel, int max_cycles = kInterceptHorizon);
 
 // Cycles a player needs to turn to `dir` at speed |vel| (inertia, 180 deg maximum moment per turn).
 int turnCyclesNeeded(double angle_diff_deg, double speed, const PlayerType& type, const ServerParam& sp,

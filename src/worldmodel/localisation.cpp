@@ -167,19 +167,23 @@ std::optional<PoseEstimate> estimatePose(const VisualObservation& see, const Sid
   const std::span<const FlagObservation> flags(flag_store.data(), flag_count);
 
   std::optional<AngleDeg> line_head;
+  std::optional<Vec2> line_start;  // meanPosition(flags, *line_head), kept when the head stays
   if (!see.lines.empty() && see.lines.front().index >= 0 && see.lines.front().index < 4) {
     const SeenLine& line = see.lines.front();
     const LineGeometry g = lineGeometry(line.index, frame);
     line_head = headFromLine(line.dir, g.outward);
     // Two lines are only seen from outside the pitch; one line may also be seen from beyond it.
-    if (!flags.empty() && (see.lines.size() > 1 || beyondLine(meanPosition(flags, *line_head), g)))
+    if (!flags.empty() && see.lines.size() == 1) line_start = meanPosition(flags, *line_head);
+    if (!flags.empty() && (see.lines.size() > 1 || beyondLine(*line_start, g))) {
       line_head = headFromLine(line.dir, g.outward + AngleDeg(180.0));
+      line_start.reset();
+    }
   }
 
   PoseEstimate start;
   if (line_head && !flags.empty()) {
     start.head = *line_head;
-    start.pos = meanPosition(flags, *line_head);
+    start.pos = line_start ? *line_start : meanPosition(flags, *line_head);
   } else if (flags.size() >= 2) {
     // The pair with the widest angular separation among the flags gives the best-conditioned start.
     std::size_t bi = 0, bj = 1;

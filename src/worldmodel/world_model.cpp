@@ -228,8 +228,9 @@ InterceptResult WorldModel::selfIntercept() const {
   return estimateIntercept(in, self_.type, sp_, ball_.pos, ball_.vel);
 }
 
-InterceptResult WorldModel::playerIntercept(const Player& p) const {
-  return estimateIntercept(interceptInputFor(p), playerType(p.type_id < 0 ? 0 : p.type_id), sp_, ball_.pos, ball_.vel);
+InterceptResult WorldModel::playerIntercept(const Player& p, int max_cycles) const {
+  return estimateIntercept(interceptInputFor(p), playerType(p.type_id < 0 ? 0 : p.type_id), sp_, ball_.pos, ball_.vel,
+                           max_cycles);
 }
 
 BallRace WorldModel::ballRace() const {

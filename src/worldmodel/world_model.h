@@ -123,7 +123,7 @@ class WorldModel {
   Vec2 ballPositionIn(int n) const;  // noise-free, from the current estimate
   Vec2 ballVelocityIn(int n) const;
   InterceptResult selfIntercept() const;
-  InterceptResult playerIntercept(const Player& p) const;
+  InterceptResult playerIntercept(const Player& p, int max_cycles = kInterceptHorizon) const;
   BallRace ballRace() const;
   // Nearest remembered player of that team to the ball (Unknown = any player); confidence > 0 only.
   const Player* nearestToBall(TeamRelation team) const;
