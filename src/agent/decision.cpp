@@ -89,11 +89,19 @@ int kickOffTaker(const FormationSet& formations) {
 }
 
 double offsideLineOf(const Situation& s) {
-  std::vector<double> xs;
-  for (const KnownPlayer& o : s.opponents) xs.push_back(o.pos.x());
-  std::sort(xs.begin(), xs.end(), std::greater<>());
-  const double second_last = xs.size() >= 2 ? xs[1] : 0.0;
-  return offsideLineX(second_last, s.ball_pos.x());
+  // The second-largest x of the known opponents (the largest again when two share it), 0 with fewer
+  // than two; kept as the two largest seen so far instead of sorting a copy every cycle.
+  double last = -std::numeric_limits<double>::infinity(), second_last = last;
+  for (const KnownPlayer& o : s.opponents) {
+    const double x = o.pos.x();
+    if (x > last) {
+      second_last = last;
+      last = x;
+    } else if (x > second_last) {
+      second_last = x;
+    }
+  }
+  return offsideLineX(s.opponents.size() >= 2 ? second_last : 0.0, s.ball_pos.x());
 }
 
 bool ballNearestToUs(const Situation& s) {

@@ -225,12 +225,12 @@ InterceptResult WorldModel::selfIntercept() const {
   in.vel = self_.vel;
   in.body = self_.body;
   in.control_radius = self_.kickableArea(sp_);
-  return estimateIntercept(in, self_.type, sp_, ball_.pos, ball_.vel);
+  return estimateIntercept(in, self_.type, sp_, ball_.pos, ball_.vel, kInterceptHorizon, &intercept_cache_);
 }
 
 InterceptResult WorldModel::playerIntercept(const Player& p, int max_cycles) const {
   return estimateIntercept(interceptInputFor(p), playerType(p.type_id < 0 ? 0 : p.type_id), sp_, ball_.pos, ball_.vel,
-                           max_cycles);
+                           max_cycles, &intercept_cache_);
 }
 
 BallRace WorldModel::ballRace() const {

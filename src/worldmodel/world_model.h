@@ -170,6 +170,9 @@ class WorldModel {
   bool see_shows_kicker_ = false;  // the see being applied shows a player kicking or tackling
   BallTouch last_touch_;
   int restart_cycle_ = kNeverSeen;  // cycle of the last restart (play mode other than play_on)
+  // Shared by a cycle's intercept estimates; it only saves work (found by exact inputs, never stale),
+  // hence mutable in the const queries.
+  mutable InterceptCache intercept_cache_;
 
   // Scratch lists of updatePlayersFromSee, kept between sees so that a see does not allocate.
   struct Sighting {

@@ -2,6 +2,7 @@
 
 #include "agent/decision.h"
 #include "decision_test_support.h"
+#include "formations/strategic_position.h"
 
 namespace pg {
 namespace {
@@ -175,6 +176,22 @@ TEST_F(DecisionTest, LostBallIsSearched) {
   Situation s = playOn(9, Vec2(0.0, 0.0), Vec2(10.0, 0.0));
   s.ball_known = false;
   EXPECT_TRUE(std::holds_alternative<intent::SearchBall>(run(s)));
+}
+
+// The offside line comes from the second-last opponent in any order: the last one again when two
+// share the largest x, none (0, then the ball) with fewer than two known opponents.
+TEST_F(DecisionTest, TheOffsideLineIsTheSecondLastOpponentInAnyOrder) {
+  Situation s = playOn(10, Vec2(0.0, 0.0), Vec2(-30.0, 0.0));
+  s.opponents = {mate(3, Vec2(15.0, -5.0)), mate(2, Vec2(20.0, 5.0)), mate(1, Vec2(50.0, 0.0))};
+  EXPECT_DOUBLE_EQ(offsideLineOf(s), 20.0);
+  s.opponents = {mate(2, Vec2(20.0, 5.0)), mate(1, Vec2(50.0, 0.0)), mate(3, Vec2(15.0, -5.0))};
+  EXPECT_DOUBLE_EQ(offsideLineOf(s), 20.0);
+  s.opponents = {mate(2, Vec2(42.0, 5.0)), mate(3, Vec2(15.0, -5.0)), mate(1, Vec2(42.0, 0.0))};
+  EXPECT_DOUBLE_EQ(offsideLineOf(s), 42.0);
+  s.opponents = {mate(1, Vec2(50.0, 0.0))};
+  EXPECT_DOUBLE_EQ(offsideLineOf(s), offsideLineX(0.0, -30.0));
+  s.opponents.clear();
+  EXPECT_DOUBLE_EQ(offsideLineOf(s), offsideLineX(0.0, -30.0));
 }
 
 TEST_F(DecisionTest, PositioningFollowsTheBallAndStaysOnside) {

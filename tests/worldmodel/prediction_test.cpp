@@ -111,6 +111,48 @@ TEST(Intercept, SkippingHopelessCyclesChangesNoAnswer) {
   EXPECT_LT(found, 18000);
 }
 
+// A cycle's estimates share one cache (the ball's path, each type's dash reach): the answers are those
+// of estimates without it, whatever the order of balls, types and horizons.
+TEST(Intercept, ASharedCacheChangesNoAnswer) {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> x(-60.0, 60.0), y(-40.0, 40.0), v(-3.0, 3.0), pv(-1.0, 1.0),
+      angle(-180.0, 180.0);
+  const ServerParam sp;
+  std::vector<PlayerType> types(3, PlayerType::fromServerParam(sp));
+  types[1].player_speed_max = 0.6;
+  types[1].player_decay = 0.3;
+  types[2].dash_power_rate = 0.008;
+  InterceptCache cache;
+  int found = 0, estimates = 0;
+  Vec2 ball = Vec2::Zero(), ball_vel = Vec2::Zero();
+  for (int cycle = 0; cycle < 2000; ++cycle) {
+    // A new ball most cycles; now and then the same one again, as in a cycle without a see.
+    if (cycle % 5 != 4) {
+      ball = Vec2(x(rng), y(rng));
+      ball_vel = cycle % 7 == 0 ? Vec2::Zero() : Vec2(v(rng), v(rng));
+    }
+    for (int k = 0; k < 6; ++k, ++estimates) {
+      InterceptInput who;
+      who.pos = k % 3 == 0 ? ball + Vec2(v(rng), v(rng)) : Vec2(x(rng), y(rng));
+      who.vel = Vec2(pv(rng), pv(rng));
+      if (k % 4 != 0) who.body = AngleDeg(angle(rng));
+      const PlayerType& type = types[static_cast<std::size_t>((cycle + k) % 3)];
+      const int horizon = k == 5 ? 200 : static_cast<int>(rng() % 61);
+      const InterceptResult shared = estimateIntercept(who, type, sp, ball, ball_vel, horizon, &cache);
+      const InterceptResult alone = estimateIntercept(who, type, sp, ball, ball_vel, horizon);
+      ASSERT_EQ(shared.cycles, alone.cycles) << cycle << ' ' << k;
+      ASSERT_EQ(shared.ball_pos.x(), alone.ball_pos.x()) << cycle << ' ' << k;
+      ASSERT_EQ(shared.ball_pos.y(), alone.ball_pos.y()) << cycle << ' ' << k;
+      const InterceptResult reference = interceptEvaluatingEveryCycle(who, type, sp, ball, ball_vel, horizon);
+      ASSERT_EQ(shared.cycles, reference.cycles) << cycle << ' ' << k;
+      ASSERT_EQ(shared.ball_pos.x(), reference.ball_pos.x()) << cycle << ' ' << k;
+      found += shared.cycles >= 0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(found, estimates / 10);  // reachable and unreachable balls both covered
+  EXPECT_LT(found, estimates * 9 / 10);
+}
+
 TEST(Intercept, CloserPlayerIsFaster) {
   const ServerParam sp;
   const PlayerType type = PlayerType::fromServerParam(sp);
