@@ -2,10 +2,18 @@
 // what parseSenseBody reads without complaint from the generic tree, gives exactly its BodySense, and
 // declines everything else (strings, deeper nesting, unknown entries, any error), which then goes the
 // generic way.
+//
+// It reads in one of two ways, each one pass. A message in the exact layout that rcssserver 19 and
+// our server print (one space between tokens, the entries in their order, "(collision none)" or the
+// server's collision lists) is matched fragment by fragment against that layout, its values read as
+// it goes; that is the usual case and a quarter of the work. Anything else (other spacing, another
+// protocol version, an overlong integer) goes to the entry-by-entry reader, which takes the known
+// entries in any order and spacing.
 #include "worldmodel/body_scanner.h"
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 
 #include "common/sexp/sexp_reader.h"
 #include "worldmodel/wire_number.h"
@@ -19,6 +27,203 @@ constexpr std::array<std::uint8_t, 256> kCharClass = [] {
   for (const unsigned char c : {'(', ')', '"', '\0'}) table[c] = 2;
   return table;
 }();
+
+// ---- The fast path: the protocol-19 layout, fragment by fragment ---------------------------------
+
+// Appends the digits at p to value (and moves p past them); returns how many there were. The caller
+// makes sure a non-digit follows within the text. Unsigned, so that an overlong run wraps harmlessly
+// before the caller declines it.
+int readDigits(const char*& p, std::uint64_t& value) {
+  const char* const first = p;
+  for (unsigned digit; (digit = static_cast<unsigned char>(*p) - '0') < 10; ++p) value = value * 10 + digit;
+  return static_cast<int>(p - first);
+}
+bool endsAtom(char c) { return (kCharClass[static_cast<unsigned char>(c)] & 2) != 0; }
+
+template <class Word>
+bool sameWord(const char* a, const char* b) {
+  Word x, y;
+  std::memcpy(&x, a, sizeof x);
+  std::memcpy(&y, b, sizeof y);
+  return x == y;
+}
+
+// Equal to memcmp(text, fragment, N) == 0, for the constant lengths of the layout's fragments, as a
+// few word compares: GCC calls memcmp for most of these lengths, which cost more than the reading.
+template <std::size_t N>
+bool sameBytes(const char* text, const char* fragment) {
+  if constexpr (N >= 8) {
+    for (std::size_t at = 0; at + 8 <= N; at += 8)
+      if (!sameWord<std::uint64_t>(text + at, fragment + at)) return false;
+    return N % 8 == 0 || sameWord<std::uint64_t>(text + N - 8, fragment + N - 8);  // the tail, overlapping
+  } else if constexpr (N >= 4) {
+    return sameWord<std::uint32_t>(text, fragment) && sameWord<std::uint32_t>(text + N - 4, fragment + N - 4);
+  } else if constexpr (N >= 2) {
+    return sameWord<std::uint16_t>(text, fragment) && sameWord<std::uint16_t>(text + N - 2, fragment + N - 2);
+  } else {
+    return N == 0 || text[0] == fragment[0];
+  }
+}
+
+// A position in the text with readers for the layout's pieces. Each reader either consumes its piece
+// and returns true, or returns false (the message then leaves the fast path), so a layout is a chain
+// of &&. An integer need not check where its atom ends: the fragment after it starts with ' ' or ')',
+// and fails when the atom goes on. (A number does check, to hand unusual atoms to readWireNumber.)
+//
+// The text must end in ')'. The value readers then need no end checks: a value never starts at the
+// end (it follows a ' ' or a '-', neither of which is the last character), and their loops over
+// digits or atom characters stop at that ')' at the latest.
+class Layout {
+ public:
+  explicit Layout(std::string_view text) : at_(text.data()), end_(text.data() + text.size()) {}
+
+  template <std::size_t N>
+  bool literal(const char (&fragment)[N]) {  // N counts the terminating NUL
+    constexpr std::size_t length = N - 1;
+    if (static_cast<std::size_t>(end_ - at_) < length || !sameBytes<length>(at_, fragment)) return false;
+    at_ += length;
+    return true;
+  }
+  bool take(char c) {
+    if (at_ == end_ || *at_ != c) return false;
+    ++at_;
+    return true;
+  }
+  bool atEnd() const { return at_ == end_; }
+
+  // What sexp::parseInt and a cast to int give, for '-'? and 1 to 9 digits; longer atoms (which
+  // could overflow int or long long) and a '+' leave the fast path.
+  bool integer(int& target) {
+    const char* p = at_;  // a local: stores through a char pointer could otherwise change at_
+    const bool negative = *p == '-';
+    p += negative;
+    std::uint64_t value = 0;
+    const int digits = readDigits(p, value);
+    if (digits == 0 || digits > 9) return false;
+    at_ = p;
+    target = negative ? -static_cast<int>(value) : static_cast<int>(value);
+    return true;
+  }
+
+  // What readWireNumber gives for the atom here: plain decimals computed in this pass by the same
+  // plainDecimal, anything else (an exponent, 16 or more digits, not a number) by readWireNumber.
+  bool number(double& target) {
+    const char* p = at_;
+    const bool negative = *p == '-';
+    p += negative;
+    std::uint64_t mantissa = 0;
+    int digits = readDigits(p, mantissa), fraction = 0;
+    if (*p == '.') {
+      ++p;
+      fraction = readDigits(p, mantissa);
+      digits += fraction;
+    }
+    if (digits == 0 || digits > 15 || !endsAtom(*p)) return unusualNumber(target);
+    at_ = p;
+    target = plainDecimal(mantissa, fraction, negative);
+    return true;
+  }
+
+ private:
+  // Out of line and cold, so that the usual path of number() stays small enough to inline.
+  [[gnu::cold]] bool unusualNumber(double& target) {
+    const char* p = at_;
+    while (!endsAtom(*p)) ++p;
+    const auto v = readWireNumber(std::string_view(at_, static_cast<std::size_t>(p - at_)));
+    if (!v) return false;
+    at_ = p;
+    target = *v;
+    return true;
+  }
+
+  const char* at_;
+  const char* end_;
+};
+
+// " (view_mode high normal)"
+bool viewMode(Layout& in, BodySense& out) {
+  if (!in.literal(" (view_mode ")) return false;
+  if (in.literal("high ")) out.high_quality = true;
+  else if (in.literal("low ")) out.high_quality = false;
+  else return false;
+  if (in.literal("normal)")) out.view_width = ViewWidth::Normal;
+  else if (in.literal("wide)")) out.view_width = ViewWidth::Wide;
+  else if (in.literal("narrow)")) out.view_width = ViewWidth::Narrow;
+  else return false;
+  return true;
+}
+
+// " (stamina 7462.83 0.993166 114877) (speed 0.03 -69) (head_angle 1)"
+bool motion(Layout& in, BodySense& out) {
+  return in.literal(" (stamina ") && in.number(out.stamina) && in.take(' ') && in.number(out.effort) &&
+         in.take(' ') && in.number(out.capacity) &&
+         in.literal(") (speed ") && in.number(out.speed) && in.take(' ') && in.number(out.speed_dir) &&
+         in.literal(") (head_angle ") && in.number(out.head_angle) && in.take(')');
+}
+
+// " (kick 0) (dash 261) ... (change_focus 0)"
+bool counts(Layout& in, BodySense& out) {
+  return in.literal(" (kick ") && in.integer(out.kick_count) && in.literal(") (dash ") && in.integer(out.dash_count) &&
+         in.literal(") (turn ") && in.integer(out.turn_count) && in.literal(") (say ") && in.integer(out.say_count) &&
+         in.literal(") (turn_neck ") && in.integer(out.turn_neck_count) &&
+         in.literal(") (catch ") && in.integer(out.catch_count) && in.literal(") (move ") && in.integer(out.move_count) &&
+         in.literal(") (change_view ") && in.integer(out.change_view_count) &&
+         in.literal(") (change_focus ") && in.integer(out.change_focus_count) && in.take(')');
+}
+
+// " (arm (movable 0) (expires 0) (target 0 0) (count 0))"
+bool arm(Layout& in, BodySense& out) {
+  return in.literal(" (arm (movable ") && in.integer(out.arm_movable) &&
+         in.literal(") (expires ") && in.integer(out.arm_expires) &&
+         in.literal(") (target ") && in.number(out.arm_target_dist) && in.take(' ') && in.number(out.arm_target_dir) &&
+         in.literal(") (count ") && in.integer(out.pointto_count) && in.literal("))");
+}
+
+// " (focus (target none) (count 0))" or " (focus (target l 3) (count 2))"
+bool focus(Layout& in, BodySense& out) {
+  if (!in.literal(" (focus (target ")) return false;
+  if (!in.literal("none")) {
+    if (in.literal("l ")) out.attention_side = Side::Left;
+    else if (in.literal("r ")) out.attention_side = Side::Right;
+    else return false;
+    if (!in.integer(out.attention_unum)) return false;
+  }
+  return in.literal(") (count ") && in.integer(out.attention_count) && in.literal("))");
+}
+
+// " (tackle (expires 0) (count 0))"
+bool tackle(Layout& in, BodySense& out) {
+  return in.literal(" (tackle (expires ") && in.integer(out.tackle_expires) &&
+         in.literal(") (count ") && in.integer(out.tackle_count) && in.literal("))");
+}
+
+// " (collision none)", or some of " (ball)", " (player)", " (post)" in the server's order.
+bool collision(Layout& in, BodySense& out) {
+  if (!in.literal(" (collision")) return false;
+  if (in.literal(" none)")) return true;
+  out.collided_ball = in.literal(" (ball)");
+  out.collided_player = in.literal(" (player)");
+  out.collided_post = in.literal(" (post)");
+  return in.take(')');
+}
+
+// " (foul (charged 0) (card none))"
+bool foul(Layout& in, BodySense& out) {
+  if (!in.literal(" (foul (charged ") || !in.integer(out.foul_charged) || !in.literal(") (card ")) return false;
+  if (in.literal("none))")) out.card = Card::None;
+  else if (in.literal("yellow))")) out.card = Card::Yellow;
+  else if (in.literal("red))")) out.card = Card::Red;
+  else return false;
+  return true;
+}
+
+// " (focus_point 0 0)"
+bool focusPoint(Layout& in, BodySense& out) {
+  return in.literal(" (focus_point ") && in.number(out.focus_dist) && in.take(' ') && in.number(out.focus_dir) &&
+         in.take(')');
+}
+
+// ---- The entry-by-entry reader -------------------------------------------------------------------
 
 // One argument of an entry: an atom, or a list of atoms such as (target 0 0).
 struct Arg {
@@ -203,7 +408,16 @@ bool apply(const Entry& e, BodySense& out) {
 
 }  // namespace
 
-bool scanSenseBody(std::string_view text, BodySense& out) {
+bool scanSenseBodyLayout(std::string_view text, BodySense& out) {
+  if (!text.ends_with(')')) return false;  // what Layout requires
+  Layout in(text);
+  out = BodySense{};
+  return in.literal("(sense_body ") && in.integer(out.time) && viewMode(in, out) && motion(in, out) &&
+         counts(in, out) && arm(in, out) && focus(in, out) && tackle(in, out) && collision(in, out) &&
+         foul(in, out) && focusPoint(in, out) && in.take(')') && in.atEnd();
+}
+
+bool scanSenseBodyEntries(std::string_view text, BodySense& out) {
   Scanner in(text);
   std::string_view head, time;
   if (!in.take('(') || !in.atom(head) || head != "sense_body" || !in.atom(time)) return false;
@@ -216,6 +430,10 @@ bool scanSenseBody(std::string_view text, BodySense& out) {
     if (!in.entry(e) || !apply(e, out)) return false;
   }
   return in.atEnd();
+}
+
+bool scanSenseBody(std::string_view text, BodySense& out) {
+  return scanSenseBodyLayout(text, out) || scanSenseBodyEntries(text, out);
 }
 
 }  // namespace pg

@@ -11,4 +11,10 @@ namespace pg {
 // equals parseSenseBody's result. Returns false for everything else (read it the generic way).
 bool scanSenseBody(std::string_view text, BodySense& out);
 
+// Its two ways, separately for the tests. scanSenseBodyLayout reads only the exact protocol-19 layout
+// (and declines the rest, even when it is fine); scanSenseBodyEntries reads the known entries in any
+// order and spacing. scanSenseBody is the first, else the second.
+bool scanSenseBodyLayout(std::string_view text, BodySense& out);
+bool scanSenseBodyEntries(std::string_view text, BodySense& out);
+
 }  // namespace pg

@@ -9,12 +9,20 @@
 
 namespace pg {
 
-// Exactly sexp::parseDouble(text). Plain decimals of at most 15 digits ("-12", "23.4", "0.05") are
-// computed as mantissa / 10^k, which is exact: both are exactly representable doubles and the
-// division rounds correctly, as from_chars does. Everything else goes to sexp::parseDouble.
-inline std::optional<double> readWireNumber(std::string_view text) {
+// The value of a plain decimal of at most 15 digits ("-12", "23.4", "0.05"), `fraction` of them after
+// the point, computed as mantissa / 10^fraction. That is what from_chars gives: both operands are
+// exactly representable doubles and the division rounds correctly. Shared by readWireNumber and the
+// sense_body fast path, which gathers the digits itself.
+inline double plainDecimal(std::uint64_t mantissa, int fraction, bool negative) {
   static constexpr std::array<double, 16> kPow10{1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                                  1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  const double value = static_cast<double>(mantissa) / kPow10[static_cast<std::size_t>(fraction)];
+  return negative ? -value : value;
+}
+
+// Exactly sexp::parseDouble(text): plain decimals of at most 15 digits by plainDecimal, everything
+// else by sexp::parseDouble.
+inline std::optional<double> readWireNumber(std::string_view text) {
   std::size_t i = 0;
   const std::size_t n = text.size();
   const bool negative = n > 0 && text[0] == '-';
@@ -35,8 +43,7 @@ inline std::optional<double> readWireNumber(std::string_view text) {
     }
   }
   if (digits == 0 || digits > 15) return sexp::parseDouble(text);
-  const double value = static_cast<double>(mantissa) / kPow10[static_cast<std::size_t>(fraction)];
-  return negative ? -value : value;
+  return plainDecimal(mantissa, fraction, negative);
 }
 
 }  // namespace pg

@@ -169,7 +169,63 @@ std::string describe(const BodySense& b) {
 }
 
 // The one-pass sense_body reader against the generic one, as for the see (BodyScanner declines
-// entries it does not know, where the generic reader ignores them).
+// entries it does not know, where the generic reader ignores them). Each text goes through the whole
+// scanner and through its two ways separately: whatever the protocol-19 layout path accepts, the
+// generic reader and the entry-by-entry path must accept with the same result.
+class BodyScannerCheck {
+ public:
+  // Compares all readers on `text`; true when the layout path took it.
+  bool check(const std::string& text) {
+    const SensorMessage reference = generic(text);
+    const bool readable = std::holds_alternative<BodySense>(reference);
+    const std::string expected = readable ? describe(std::get<BodySense>(reference)) : "";
+    BodySense scanned;
+    if (scanSenseBody(text, scanned)) {
+      EXPECT_TRUE(readable) << text;
+      if (readable) {
+        EXPECT_EQ(describe(scanned), expected) << text;
+      }
+    }
+    BodySense entries;
+    const bool by_entries = scanSenseBodyEntries(text, entries);
+    if (by_entries) {
+      EXPECT_TRUE(readable) << text;
+      if (readable) {
+        EXPECT_EQ(describe(entries), expected) << text;
+      }
+    }
+    BodySense layout;
+    if (!scanSenseBodyLayout(text, layout)) return false;
+    EXPECT_TRUE(readable) << text;
+    EXPECT_TRUE(by_entries) << text;  // a message in the layout has only known entries
+    if (readable) {
+      EXPECT_EQ(describe(layout), expected) << text;
+    }
+    return true;
+  }
+  // The generic reader's result, for the tests that need to know whether it accepts.
+  SensorMessage generic(const std::string& text) {
+    if (auto error = document_.parse(text)) return MalformedMessage{"unreadable"};
+    return parseSenseBody(document_.top());
+  }
+
+ private:
+  sexp::Document document_;
+};
+
+const std::string kTypicalBody =
+    "(sense_body 349 (view_mode high normal) (stamina 7462.83 0.993166 114877) (speed 0.03 -69) (head_angle 1) "
+    "(kick 0) (dash 261) (turn 65) (say 0) (turn_neck 260) (catch 0) (move 2) (change_view 12) (change_focus 0) "
+    "(arm (movable 0) (expires 0) (target 0 0) (count 0)) (focus (target none) (count 0)) (tackle (expires 0) "
+    "(count 0)) (collision none) (foul (charged 0) (card none)) (focus_point 0 0))";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
 TEST(BodyScanner, AgreesWithTheGenericReader) {
   std::vector<std::string> bodies;
   for (const std::string file : {"session-v19.log", "physics-noise-off-raw.log"})
@@ -180,21 +236,20 @@ TEST(BodyScanner, AgreesWithTheGenericReader) {
         bodies.push_back(text);
       }
   ASSERT_GT(bodies.size(), 200u);
-  sexp::Document document;
-  const auto generic = [&](const std::string& text) -> SensorMessage {
-    if (auto error = document.parse(text)) return MalformedMessage{"unreadable"};
-    return parseSenseBody(document.top());
-  };
-  int accepted = 0, declined = 0;
+  BodyScannerCheck readers;
+  std::size_t readable = 0, by_layout = 0;
   BodySense scanned;
   for (const auto& text : bodies) {
-    const SensorMessage reference = generic(text);
-    if (!std::holds_alternative<BodySense>(reference)) continue;
+    if (!std::holds_alternative<BodySense>(readers.generic(text))) continue;
+    ++readable;
     ASSERT_TRUE(scanSenseBody(text, scanned)) << text;
-    EXPECT_EQ(describe(scanned), describe(std::get<BodySense>(reference))) << text;
+    if (readers.check(text)) ++by_layout;
   }
+  // The real server prints its sense_body in the layout, collisions and focus targets included.
+  EXPECT_EQ(by_layout, readable);
   std::mt19937 rng(9);
   const char noise[] = "() \"-.0123456789e+abcfglrnoptkv_";
+  int accepted = 0, declined = 0, damaged_by_layout = 0;
   for (int round = 0; round < 20; ++round) {
     for (const auto& original : bodies) {
       std::string text = original;
@@ -207,18 +262,110 @@ TEST(BodyScanner, AgreesWithTheGenericReader) {
           default: text.resize(at); break;
         }
       }
-      const SensorMessage reference = generic(text);
-      if (scanSenseBody(text, scanned)) {
-        ++accepted;
-        ASSERT_TRUE(std::holds_alternative<BodySense>(reference)) << text;
-        ASSERT_EQ(describe(scanned), describe(std::get<BodySense>(reference))) << text;
-      } else {
-        ++declined;
-      }
+      if (readers.check(text)) ++damaged_by_layout;
+      if (scanSenseBody(text, scanned)) ++accepted;
+      else ++declined;
     }
   }
   EXPECT_GT(accepted, 100);
   EXPECT_GT(declined, 100);
+  EXPECT_GT(damaged_by_layout, 100);  // edits of values that keep the layout
+}
+
+// Small departures from the layout, one at a time: each either stays in the layout (and must read
+// as the generic reader does) or leaves it (and must still agree, read entry by entry or declined).
+TEST(BodyScanner, LayoutVariantsAgreeWithTheGenericReader) {
+  BodyScannerCheck readers;
+  ASSERT_TRUE(readers.check(kTypicalBody));
+  struct Variant {
+    std::string from, to;
+    bool in_layout;  // whether the layout path should still take it
+  };
+  const std::vector<Variant> variants{
+      // Other values in the layout.
+      {"(sense_body 349", "(sense_body 0", true},
+      {"(sense_body 349", "(sense_body 999999999", true},
+      {"high normal", "low narrow", true},
+      {"high normal", "high wide", true},
+      {"(stamina 7462.83 0.993166 114877)", "(stamina 8000 1 130600)", true},
+      {"(speed 0.03 -69)", "(speed 0.03 -0)", true},   // a negative zero stays negative
+      {"(speed 0.03 -69)", "(speed -0.0 -.5)", true},
+      {"(speed 0.03 -69)", "(speed 5. 180)", true},
+      {"(stamina 7462.83", "(stamina 7.46283e+03", true},  // an exponent: readWireNumber's way
+      {"(stamina 7462.83", "(stamina 7462.830000000000001", true},  // 19 digits: readWireNumber's way
+      {"(head_angle 1)", "(head_angle -90)", true},
+      {"(dash 261)", "(dash -0)", true},
+      {"(target none)", "(target l 3)", true},
+      {"(target none)", "(target r 11)", true},
+      {"(collision none)", "(collision (ball))", true},
+      {"(collision none)", "(collision (ball) (player) (post))", true},
+      {"(collision none)", "(collision (player) (post))", true},
+      {"(collision none)", "(collision)", true},
+      {"(card none)", "(card yellow)", true},
+      {"(card none)", "(card red)", true},
+      {"(target 0 0)", "(target 12.3 -45)", true},
+      {"(focus_point 0 0)", "(focus_point 3.7 -12.5)", true},
+      // Departures the layout path leaves to the entry-by-entry reader (or to the generic one).
+      {"(kick 0) ", "(kick  0) ", false},
+      {"(kick 0) ", "(kick 0)  ", false},
+      {"(sense_body 349 ", "( sense_body 349 ", false},
+      {"(focus_point 0 0))", "(focus_point 0 0) )", false},
+      {"(focus_point 0 0))", "(focus_point 0 0))\n ", false},
+      {"(focus_point 0 0))", "(focus_point 0 0)) x", false},
+      {" (change_focus 0)", "", false},  // a v17 message
+      {" (focus_point 0 0)", "", false},
+      {" (arm (movable 0) (expires 0) (target 0 0) (count 0))", "", false},
+      {"(stamina 7462.83 0.993166 114877)", "(stamina 7462.83 0.993166)", false},
+      {"(dash 261) (turn 65)", "(turn 65) (dash 261)", false},
+      {"(collision none)", "(collision (post) (ball))", false},
+      {"(collision none)", "(collision ball)", false},
+      {"(collision none)", "(collision (ball) none)", false},
+      {"(collision none)", "(collision bell)", false},
+      {"(card none)", "(card blue)", false},
+      {"(target none)", "(target x 3)", false},
+      {"(target none)", "(target l)", false},
+      {"(target none)", "(target l 3 4)", false},
+      {"(target none)", "(target none 4)", false},
+      {"(dash 261)", "(dash +261)", false},
+      {"(dash 261)", "(dash 2.5)", false},
+      {"(dash 261)", "(dash 1234567890)", false},
+      {"(dash 261)", "(dash 4294967297)", false},  // from_chars and the cast to int: 1
+      {"(dash 261)", "(dash 99999999999999999999)", false},
+      {"(dash 261)", "(dash 26a)", false},
+      {"(speed 0.03 -69)", "(speed 0.03.1 -69)", false},
+      {"(speed 0.03 -69)", "(speed - -69)", false},
+      {"(speed 0.03 -69)", "(speed 0x3 -69)", false},
+      {"(speed 0.03 -69)", "(speed inf -69)", false},
+      {"(speed 0.03 -69)", "(speed 0.03 \"-69\")", false},
+      {"(view_mode high normal)", "(view_mode high normals)", false},
+      {"(view_mode high normal)", "(view_mode medium normal)", false},
+      {"(sense_body 349", "(sense_body 3.5", false},
+      {"(head_angle 1)", "(head_angle 1) (newer 7)", false},
+      {"(tackle (expires 0) (count 0))", "(tackle (count 0) (expires 0))", false},
+  };
+  int by_layout = 0, readable_outside = 0;
+  for (const auto& v : variants) {
+    const std::string text = replaced(kTypicalBody, v.from, v.to);
+    const bool took = readers.check(text);
+    EXPECT_EQ(took, v.in_layout) << text;
+    by_layout += took;
+    BodySense scanned;
+    if (!took && scanSenseBody(text, scanned)) ++readable_outside;
+  }
+  EXPECT_GT(by_layout, 15);
+  EXPECT_GT(readable_outside, 10);  // the entry-by-entry reader was exercised too
+  // Whether the spot checks hold what they say (the values are read, not left at defaults).
+  BodySense b;
+  ASSERT_TRUE(scanSenseBodyLayout(replaced(kTypicalBody, "(speed 0.03 -69)", "(speed 0.03 -0)"), b));
+  EXPECT_TRUE(std::signbit(b.speed_dir));
+  ASSERT_TRUE(scanSenseBodyLayout(replaced(kTypicalBody, "(target none)", "(target l 3)"), b));
+  EXPECT_EQ(b.attention_side, Side::Left);
+  EXPECT_EQ(b.attention_unum, 3);
+  ASSERT_TRUE(scanSenseBody(replaced(kTypicalBody, "(dash 261)", "(dash 4294967297)"), b));
+  EXPECT_EQ(b.dash_count, 1);
+  ASSERT_TRUE(scanSenseBodyLayout(kTypicalBody, b));
+  EXPECT_EQ(describe(b), "349 1 1 7462.8299999999999 0.99316599999999999 114877 0.029999999999999999 -69 1 0 "
+                         "261 65 0 260 0 2 12 0 0 0 0 0 0 -1 0 0 0 0 000 0 0 0 0");
 }
 
 TEST(WireNumber, IsExactlyTheGenericNumberReader) {
