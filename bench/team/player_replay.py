@@ -10,6 +10,7 @@ datagrams up to its (think), then wait for the player's "(done)"), so that:
       player_replay.py record --server-port P [--listen-port L] [--port-file F] --out FILE
   replay: starts the player on a private port and plays FILE to it:
       player_replay.py replay --recording FILE --player build/bin/player [--commands OUT] -- [player options]
+  (without a --weights player option the player gets a fresh weights folder, so a replay repeats)
 
 The recording is a text file, one datagram per line ("S " + server text, or "P " + player text,
 NUL terminators removed, newlines escaped as \\n).
@@ -23,6 +24,7 @@ import select
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 
 
@@ -86,6 +88,21 @@ def replay(args) -> int:
     sock.bind(("127.0.0.1", 0))
     port = sock.getsockname()[1]
     command = [args.player, "--host", "127.0.0.1", "--port", str(port)] + args.player_args
+    # A learning player loads and saves its weights (and appends its episodes): replayed in a folder
+    # it wrote to before, it would start from what it learnt then and decide differently. Unless told
+    # otherwise it gets a fresh folder each time, so that a replay repeats.
+    scratch = None
+    if not any(a == "--weights" or a.startswith("--weights=") for a in args.player_args):
+        scratch = tempfile.TemporaryDirectory(prefix="player-replay-weights-")
+        command += ["--weights", scratch.name]
+    try:
+        return play_recording(args, datagrams, sock, command)
+    finally:
+        if scratch is not None:
+            scratch.cleanup()
+
+
+def play_recording(args, datagrams, sock, command) -> int:
     started = time.monotonic()
     child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     sent_by_player = []
