@@ -100,30 +100,60 @@ std::optional<PoseEstimate> fromFlagPair(const FlagObservation& a, const FlagObs
   return best;
 }
 
+// The normal equations of one Gauss-Newton step, J^T W J and J^T W r, summed term by term in the
+// order of the matrix form they replace (per flag its distance term, then its direction term), so the
+// sums are bit for bit the same: J^T W J is symmetric, so six of its nine sums are kept, and a distance
+// term has no head part (its products with that zero add nothing; a non-finite residual ends the fit
+// either way).
+struct NormalEquations {
+  double xx = 0.0, xy = 0.0, xh = 0.0, yy = 0.0, yh = 0.0, hh = 0.0;  // J^T W J
+  double gx = 0.0, gy = 0.0, gh = 0.0;                                // J^T W r
+
+  void addDistance(double jx, double jy, double residual, double variance) {
+    xx += jx * jx / variance;
+    xy += jx * jy / variance;
+    yy += jy * jy / variance;
+    gx += jx * residual / variance;
+    gy += jy * residual / variance;
+  }
+  void add(double jx, double jy, double jh, double residual, double variance) {
+    xx += jx * jx / variance;
+    xy += jx * jy / variance;
+    xh += jx * jh / variance;
+    yy += jy * jy / variance;
+    yh += jy * jh / variance;
+    hh += jh * jh / variance;
+    gx += jx * residual / variance;
+    gy += jy * residual / variance;
+    gh += jh * residual / variance;
+  }
+  Eigen::Matrix3d matrix() const {
+    Eigen::Matrix3d m;
+    m << xx, xy, xh, xy, yy, yh, xh, yh, hh;
+    return m;
+  }
+};
+
 // Gauss-Newton on (x, y, head) over all flags; `line_head` adds a prior on the head when a line was seen.
 PoseEstimate refine(PoseEstimate start, std::span<const FlagObservation> flags, std::optional<AngleDeg> line_head) {
   Eigen::Vector3d x(start.pos.x(), start.pos.y(), start.head.radians());
   const double line_sigma = 0.5 / std::sqrt(3.0) * kRadPerDeg;
+  const double dir_variance = kDirSigmaRad * kDirSigmaRad;
   Eigen::Matrix3d normal = Eigen::Matrix3d::Identity();
   for (int iteration = 0; iteration < 6; ++iteration) {
-    normal.setZero();
-    Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+    NormalEquations sums;
     for (const auto& f : flags) {
       const double dx = f.pos.x() - x(0), dy = f.pos.y() - x(1);
       const double r2 = std::max(dx * dx + dy * dy, 1e-6), r = std::sqrt(r2);
-      // distance residual
-      const double sd = f.dist_sigma;
-      const Eigen::Vector3d jd(-dx / r, -dy / r, 0.0);  // d(predicted dist)/d(x, y, h)
-      const double rd = f.dist - r;
-      normal += jd * jd.transpose() / (sd * sd);
-      gradient += jd * rd / (sd * sd);
-      // direction residual
+      // distance residual; d(predicted dist)/d(x, y, h) = (-dx / r, -dy / r, 0)
+      sums.addDistance(-dx / r, -dy / r, f.dist - r, f.dist_sigma * f.dist_sigma);
+      // direction residual; d(predicted dir)/d(x, y, h) = (dy / r2, -dx / r2, -1)
       const double predicted = std::atan2(dy, dx) - x(2);
       const double ra = wrapRadians(f.dir * kRadPerDeg - predicted);
-      const Eigen::Vector3d ja(dy / r2, -dx / r2, -1.0);
-      normal += ja * ja.transpose() / (kDirSigmaRad * kDirSigmaRad);
-      gradient += ja * ra / (kDirSigmaRad * kDirSigmaRad);
+      sums.add(dy / r2, -dx / r2, -1.0, ra, dir_variance);
     }
+    normal = sums.matrix();
+    Eigen::Vector3d gradient(sums.gx, sums.gy, sums.gh);
     if (line_head) {
       const double rh = wrapRadians(line_head->radians() - x(2));
       normal(2, 2) += 1.0 / (line_sigma * line_sigma);
