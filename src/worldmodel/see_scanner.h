@@ -12,8 +12,9 @@ namespace pg {
 // for everything else, leaving `out` in some state for the caller to read the text the generic way.
 bool scanSee(std::string_view text, VisualObservation& out);
 
-// landmarkIndex(), searched from `hint` on: a see lists its flags in the table's (emission) order, so
-// the next flag is usually just after the last one. Names are unique, so the answer is the same.
+// landmarkIndex(), found by a hash of the name; `hint` is set to the index after the one found (a
+// see lists its flags in the table's emission order), as when the table was searched from it on.
+// Names are unique, so the answer is the same.
 std::optional<int> landmarkIndexFrom(std::string_view name, int& hint);
 
 }  // namespace pg

@@ -12,11 +12,13 @@ namespace pg {
 // The value of a plain decimal of at most 15 digits ("-12", "23.4", "0.05"), `fraction` of them after
 // the point, computed as mantissa / 10^fraction. That is what from_chars gives: both operands are
 // exactly representable doubles and the division rounds correctly. Shared by readWireNumber and the
-// sense_body fast path, which gathers the digits itself.
+// sense_body and see scanners, which gather the digits themselves.
 inline double plainDecimal(std::uint64_t mantissa, int fraction, bool negative) {
   static constexpr std::array<double, 16> kPow10{1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                                  1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-  const double value = static_cast<double>(mantissa) / kPow10[static_cast<std::size_t>(fraction)];
+  // Through int64: the same exact value (below 10^15), and a cheaper conversion than from uint64.
+  const double whole = static_cast<double>(static_cast<std::int64_t>(mantissa));
+  const double value = whole / kPow10[static_cast<std::size_t>(fraction)];
   return negative ? -value : value;
 }
 

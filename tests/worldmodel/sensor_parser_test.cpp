@@ -1,3 +1,4 @@
+#include "common/field/landmarks.h"
 #include "worldmodel/body_scanner.h"
 #include "worldmodel/see_scanner.h"
 #include "worldmodel/wire_number.h"
@@ -8,6 +9,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <map>
 #include <random>
@@ -63,10 +65,14 @@ TEST(SensorParser, EveryReceivedMessageOfThePhysicsTraceParses) {
   EXPECT_GT(bodies, 500);
 }
 
-// Everything a see says, as text, to compare two readings of it.
+// Everything a see says, as text, to compare two readings of it (numbers bit for bit, as hex floats).
 std::string describe(const VisualObservation& v) {
   std::string out = std::to_string(v.time);
-  const auto num = [&out](double d) { out += ' ' + std::to_string(d); };
+  const auto num = [&out](double d) {
+    char text[40];
+    std::snprintf(text, sizeof text, " %a", d);
+    out += text;
+  };
   const auto opt = [&](const std::optional<double>& d) { d ? num(*d) : void(out += " -"); };
   for (const auto& f : v.landmarks) { out += " F" + std::to_string(f.index); num(f.dist); num(f.dir); opt(f.dist_chg); opt(f.dir_chg); }
   for (const auto& c : v.close_landmarks) { out += c.goal ? " G" : " C"; num(c.dist); num(c.dir); }
@@ -125,7 +131,8 @@ TEST(SeeScanner, AgreesWithTheGenericReader) {
     EXPECT_EQ(describe(scanned), describe(std::get<VisualObservation>(reference))) << text;
   }
   std::mt19937 rng(7);
-  const char noise[] = "() \"-.0123456789e+abcfglrpbtkBFGP";
+  // With tabs, NULs and exponent letters: the one-pass reader has its own paths for them.
+  const char noise[] = "() \"-.0123456789e+abcfglrpbtkBFGP\tE\0";
   int accepted = 0, declined = 0;
   for (int round = 0; round < 20; ++round) {
     for (const auto& original : sees) {
@@ -133,9 +140,11 @@ TEST(SeeScanner, AgreesWithTheGenericReader) {
       const int edits = 1 + static_cast<int>(rng() % 3);
       for (int e = 0; e < edits && !text.empty(); ++e) {
         const std::size_t at = rng() % text.size();
-        switch (rng() % 3) {
+        const char c = noise[rng() % (sizeof noise - 1)];
+        switch (rng() % 4) {
           case 0: text.erase(at, 1); break;
-          case 1: text[at] = noise[rng() % (sizeof noise - 1)]; break;
+          case 1: text[at] = c; break;
+          case 2: text.insert(at, 1, c); break;
           default: text.resize(at); break;
         }
       }
@@ -151,6 +160,90 @@ TEST(SeeScanner, AgreesWithTheGenericReader) {
   }
   EXPECT_GT(accepted, 100);  // both sides of the comparison were exercised
   EXPECT_GT(declined, 100);
+}
+
+// Hand-made sees at the edges of the one-pass reader's fast paths: each it accepts must read as the
+// generic reader reads it, the plain ones must be accepted, the malformed ones declined.
+TEST(SeeScanner, AgreesOnHandMadeEdges) {
+  sexp::Document document;
+  const auto generic = [&](const std::string& text) -> SensorMessage {
+    if (auto error = document.parse(text)) return MalformedMessage{"unreadable"};
+    return parseSee(document.top());
+  };
+  VisualObservation scanned;
+  const auto agrees = [&](const std::string& text) {
+    const SensorMessage reference = generic(text);
+    if (!scanSee(text, scanned)) return false;
+    EXPECT_TRUE(std::holds_alternative<VisualObservation>(reference)) << text;
+    if (const auto* see = std::get_if<VisualObservation>(&reference)) {
+      EXPECT_EQ(describe(scanned), describe(*see)) << text;
+    }
+    return true;
+  };
+  // Plain forms the server sends: accepted, with the generic reader's values.
+  for (const char* text : {
+           "(see 0)",
+           "(see 12 ((f c) 8.7 1 -0 -0.3) ((f r t 10) 66 -8) ((g r) 60.3 0) ((f g r b) 60.9 7 0.5 -1))",
+           "(see 7 ((f t r 50) 40.4 -20) ((f b l 40) 1.5) ((f l 0) 65.4 0) ((f p l c) 43.8 0 0 0))",
+           "(see 3 ((p \"Left\" 11 goalie) 6 0 0 0 0 0) ((p \"Right\" 10) 24.5 -11 0 0 150 150 45))",
+           "(see 3 ((p \"Left\" 1) 18.2 0 t) ((p \"Left\" 2) 18.2 0 k) ((p \"Left\" 3) 18.2 0 k t) ((p \"x\") 3 4))",
+           "(see 3 ((p) 60.3 0) ((P) 1.2 170) ((B) 0.8 -120) ((F) 2 150) ((G) 3.5 -160) ((b) 8.2 0 0 0))",
+           "(see 3 ((p Left 4) 24.5 -53 0 0) ((p \"Left Side (2)\" 5) 30 -30 12.5))",
+           "(see 3 ((l b) 37.7 -64) ((l r) 60.3 -90))",
+           "(see 3 ((f c) 1e2 -2.5e-3) ((f c t) 1E+2 3.) ((f c b) .5 -.25))",
+           "(see 3 ((f c) 123456789012345 0.000000000000001) ((f c t) 1234567890123456 12.34567890123456789))",
+           "(see 3 ((f c) 9007199254740993 -0.0))",
+           "(see 3\t((f c)\t8.7  1)  ((f r t)   1 \n2) )",
+       })
+    EXPECT_TRUE(agrees(text)) << text;
+  // Valid but unusual forms: either way, never read differently (agrees() checks when accepted).
+  for (const char* text : {
+           "(see 3 ((f  c) 1 2))", "(see 3 ((f\tc) 1 2))", "(see 3 (( f c ) 1 2))", "(see 3 ((f c ) 1 2))",
+           "(see 3 ((p \"a\" 07) 1 2))", "(see 3 ((p \"a\" \"goalie\") 1 2))", "(see 3 ((p a 3 \"goalie\") 1 2))",
+           "(see 3 ((F x y) 1 2))", "(see 3 ((b \"x\") 1 2))", "(see 3 ((p \"a\" 3 goalie x) 1 2))",
+           "(see 3 ((l b) 1 2)) ", "(see 3 ((f c) 1 2))(see 4)", "(see 3 ((f c) 1 2 3 4 5 6 7 8))",
+       })
+    agrees(text);
+  // Malformed: the generic reader refuses them, so the one-pass reader must decline.
+  for (const char* text : {
+           "(see 3 ((f x) 1 2))", "(see 3 ((f c \"t\") 1 2))", "(see 3 ((f \"c\") 1 2))", "(see 3 ((g) 1 2))",
+           "(see 3 ((f c)) 1 2)", "(see 3 ((f c) 1 2)", "(see 3 ((f c) 1 2)))", "(see 3 ((f (c)) 1 2))",
+           "(see 3 ((f c) 1 2 3 4 5 6 7 8 9))", "(see 3 ((f c) 1e 2))", "(see 3 ((f c) 1.2.3 2))",
+           "(see 3 ((f c) - 2))", "(see 3 ((f c) . 2))", "(see 3 ((f c) x 2))", "(see 3 ((f c) \"1\" 2))",
+           "(see 3 ((f c) inf 2))", "(see 3 ((f c) 1 (2)))", "(see 3 ((f c)))", "(see 3 ((p \"a\" 12) 1 2))",
+           "(see 3 ((p \"a\" 0) 1 2))", "(see 3 ((p \"a\" \"3\") 1 2))", "(see 3 ((p \"a\" 3 goal) 1 2))",
+           "(see 3 ((p \"a\" 3) 1 2 3 4 5))", "(see 3 ((p \"a\" 3) 1 2 3 4 5 6 7 8))", "(see 3 ((x) 1 2))",
+           "(see 3 ((ff c) 1 2))", "(see 3 ((l x) 1 2))", "(see 3 ((l \"b\") 1 2))", "(see 3 (() 1 2))",
+           "(see 3 ((\"f\" c) 1 2))", "(see x ((f c) 1 2))", "(see \"3\")", "(see)",
+           "(see 3 (f c) 1 2)", "(see 3 ((f c) 1 2) x)", "(see 3 ((f c\"2) 1 2))",
+       }) {
+    ASSERT_FALSE(std::holds_alternative<VisualObservation>(generic(text))) << text;
+    EXPECT_FALSE(scanSee(text, scanned)) << text;
+  }
+  EXPECT_FALSE(scanSee("(seen 3)", scanned));  // parseSee leaves the head to its caller
+  using namespace std::string_literals;  // NULs inside the text
+  for (const std::string& text : {"(see 3 ((f c) 1\0 2))"s, "(see 3 ((f c\0) 1 2))"s, "(see 3 ((p \"a\" 3\0) 1 2))"s,
+                                 "(see 3 ((f c) 1 2)\0)"s, "(see 3\0)"s}) {
+    ASSERT_FALSE(std::holds_alternative<VisualObservation>(generic(text))) << text;
+    EXPECT_FALSE(scanSee(text, scanned)) << text;
+  }
+}
+
+TEST(SeeScanner, LandmarkLookupIsTheTableSearch) {
+  for (int i = 0; i < kLandmarkCount; ++i) {
+    const std::string_view name = landmarks()[static_cast<std::size_t>(i)].name;
+    for (const int start : {0, i, (i + 1) % kLandmarkCount, kLandmarkCount - 1}) {
+      int hint = start;
+      EXPECT_EQ(landmarkIndexFrom(name, hint), i) << name;
+      EXPECT_EQ(hint, (i + 1) % kLandmarkCount) << name;
+    }
+  }
+  using namespace std::string_view_literals;
+  for (const std::string_view name : {""sv, "f"sv, "f x"sv, "f c "sv, "f  c"sv, "f r t 100"sv, "f c\0"sv, "l b"sv}) {
+    int hint = 17;
+    EXPECT_EQ(landmarkIndexFrom(name, hint), std::nullopt) << name;
+    EXPECT_EQ(hint, 17);
+  }
 }
 
 std::string describe(const BodySense& b) {
