@@ -93,15 +93,18 @@ std::optional<std::string_view> ServerConnection::receive(std::chrono::milliseco
   if (batch_next_ >= batch_size_) {
     // Poll first: in synch mode the queue is empty after a think, and a poll that finds data
     // returns at once, so this costs one call more only when datagrams were already waiting.
+    // The clock is read again only when a wait ends without a datagram (timed out, interrupted by
+    // EINTR, or readable with nothing to read), to wait for the rest of the time: once a cycle saved.
     const auto until = std::chrono::steady_clock::now() + timeout;
+    auto left = std::max(timeout, std::chrono::milliseconds(0));
     while (true) {
-      const auto left = std::chrono::ceil<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
-      if (!wait(std::max(left, std::chrono::milliseconds(0)))) {
-        if (stop_requested_ || left.count() <= 0) return std::nullopt;
-        continue;  // interrupted (EINTR): wait for the rest of the time
+      if (wait(left)) {
+        if (readBatch()) break;
+      } else if (stop_requested_) {
+        return std::nullopt;
       }
-      if (readBatch()) break;
-      if (std::chrono::steady_clock::now() >= until) return std::nullopt;
+      left = std::chrono::ceil<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
+      if (left.count() <= 0) return std::nullopt;
     }
   }
   const std::size_t i = batch_next_++;

@@ -101,6 +101,37 @@ TEST(ServerConnection, ReceiveTimesOutWithoutBusyWaiting) {
   EXPECT_EQ(*reply, "(init r 2 before_kick_off)");
 }
 
+// Another signal that interrupts the wait (EINTR) is no stop: the receive waits for the rest of its
+// time and still takes a datagram that comes after the interruption.
+TEST(ServerConnection, AnInterruptedWaitGoesOnForTheRestOfItsTime) {
+  struct sigaction alarm_action {};
+  alarm_action.sa_handler = [](int) {};  // no SA_RESTART: poll returns EINTR
+  struct sigaction old_action {};
+  ASSERT_EQ(::sigaction(SIGALRM, &alarm_action, &old_action), 0);
+  ScriptedServer server;
+  ServerConnection client("127.0.0.1", server.well_known.local_endpoint().port(), true);
+  ::ualarm(50000, 0);  // 50 ms into a 300 ms wait
+  auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(client.receive(300ms).has_value());
+  EXPECT_GE(std::chrono::steady_clock::now() - start, 290ms);
+  EXPECT_FALSE(client.stopRequested());
+  client.send("(init T (version 19))");
+  udp::endpoint ep;
+  server.receive(server.well_known, ep);
+  std::thread late([&] {
+    std::this_thread::sleep_for(150ms);
+    server.send(server.well_known, "(init r 2 before_kick_off)", ep);
+  });
+  ::ualarm(50000, 0);  // interrupted again before the datagram comes
+  start = std::chrono::steady_clock::now();
+  const auto reply = client.receive(2000ms);
+  late.join();
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(*reply, "(init r 2 before_kick_off)");
+  EXPECT_GE(std::chrono::steady_clock::now() - start, 140ms);
+  ::sigaction(SIGALRM, &old_action, nullptr);
+}
+
 TEST(ServerConnection, StopSignalEndsAWaitingReceive) {
   ScriptedServer server;
   ServerConnection client("127.0.0.1", server.well_known.local_endpoint().port(), true);
