@@ -21,24 +21,7 @@
 namespace pg {
 namespace {
 
-constexpr std::array<std::uint8_t, 256> kCharClass = [] {
-  std::array<std::uint8_t, 256> table{};
-  for (const unsigned char c : {' ', '\t', '\n', '\r', '\f', '\v'}) table[c] = 1 | 2;
-  for (const unsigned char c : {'(', ')', '"', '\0'}) table[c] = 2;
-  return table;
-}();
-
 // ---- The fast path: the protocol-19 layout, fragment by fragment ---------------------------------
-
-// Appends the digits at p to value (and moves p past them); returns how many there were. The caller
-// makes sure a non-digit follows within the text. Unsigned, so that an overlong run wraps harmlessly
-// before the caller declines it.
-int readDigits(const char*& p, std::uint64_t& value) {
-  const char* const first = p;
-  for (unsigned digit; (digit = static_cast<unsigned char>(*p) - '0') < 10; ++p) value = value * 10 + digit;
-  return static_cast<int>(p - first);
-}
-bool endsAtom(char c) { return (kCharClass[static_cast<unsigned char>(c)] & 2) != 0; }
 
 template <class Word>
 bool sameWord(const char* a, const char* b) {
@@ -98,7 +81,7 @@ class Layout {
     const bool negative = *p == '-';
     p += negative;
     std::uint64_t value = 0;
-    const int digits = readDigits(p, value);
+    const int digits = readWireDigits(p, value);
     if (digits == 0 || digits > 9) return false;
     at_ = p;
     target = negative ? -static_cast<int>(value) : static_cast<int>(value);
@@ -108,19 +91,9 @@ class Layout {
   // What readWireNumber gives for the atom here: plain decimals computed in this pass by the same
   // plainDecimal, anything else (an exponent, 16 or more digits, not a number) by readWireNumber.
   bool number(double& target) {
-    const char* p = at_;
-    const bool negative = *p == '-';
-    p += negative;
-    std::uint64_t mantissa = 0;
-    int digits = readDigits(p, mantissa), fraction = 0;
-    if (*p == '.') {
-      ++p;
-      fraction = readDigits(p, mantissa);
-      digits += fraction;
-    }
-    if (digits == 0 || digits > 15 || !endsAtom(*p)) return unusualNumber(target);
-    at_ = p;
-    target = plainDecimal(mantissa, fraction, negative);
+    const char* end = readPlainDecimal(at_, target);
+    if (end == nullptr) return unusualNumber(target);
+    at_ = end;
     return true;
   }
 
@@ -128,7 +101,7 @@ class Layout {
   // Out of line and cold, so that the usual path of number() stays small enough to inline.
   [[gnu::cold]] bool unusualNumber(double& target) {
     const char* p = at_;
-    while (!endsAtom(*p)) ++p;
+    while (!endsWireAtom(*p)) ++p;
     const auto v = readWireNumber(std::string_view(at_, static_cast<std::size_t>(p - at_)));
     if (!v) return false;
     at_ = p;
@@ -241,7 +214,7 @@ class Scanner {
  public:
   explicit Scanner(std::string_view text) : text_(text) {}
   void skipSpace() {
-    while (i_ < text_.size() && (kCharClass[static_cast<unsigned char>(text_[i_])] & 1)) ++i_;
+    while (i_ < text_.size() && isWireSpace(text_[i_])) ++i_;
   }
   bool take(char c) {
     skipSpace();
@@ -252,7 +225,7 @@ class Scanner {
   bool atom(std::string_view& out) {
     skipSpace();
     const std::size_t start = i_;
-    while (i_ < text_.size() && !(kCharClass[static_cast<unsigned char>(text_[i_])] & 2)) ++i_;
+    while (i_ < text_.size() && !endsWireAtom(text_[i_])) ++i_;
     out = text_.substr(start, i_ - start);
     return i_ > start;
   }

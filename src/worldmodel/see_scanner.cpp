@@ -21,17 +21,6 @@
 namespace pg {
 namespace {
 
-// Character classes as the generic reader has them (sexp_reader.cpp), as a table: 1 space, 2 ends an
-// atom, 4 ends a sequence of atoms (the characters that end an atom but are no space).
-constexpr std::array<std::uint8_t, 256> kCharClass = [] {
-  std::array<std::uint8_t, 256> table{};
-  for (const unsigned char c : {' ', '\t', '\n', '\r', '\f', '\v'}) table[c] = 1 | 2;
-  for (const unsigned char c : {'(', ')', '"', '\0'}) table[c] = 2 | 4;
-  return table;
-}();
-bool isSpace(char c) { return (kCharClass[static_cast<unsigned char>(c)] & 1) != 0; }
-bool endsAtom(char c) { return (kCharClass[static_cast<unsigned char>(c)] & 2) != 0; }
-bool endsAtoms(char c) { return (kCharClass[static_cast<unsigned char>(c)] & 4) != 0; }
 bool isDigit(char c) { return static_cast<unsigned>(c - '0') <= 9u; }
 
 // A name of at most 8 characters (every landmark's), its bytes packed into one word, zero padded,
@@ -114,7 +103,7 @@ class Scanner {
   // The next character after any space, not consumed.
   char next() {
     if (*p_ == ' ') ++p_;  // the one space the server writes between tokens, without a loop
-    while (isSpace(*p_)) ++p_;
+    while (isWireSpace(*p_)) ++p_;
     return *p_;
   }
   // Past the '(' that next() returned; false for anything else.
@@ -143,7 +132,7 @@ class Scanner {
       p_ = close + 1;
       return true;
     }
-    if (endsAtom(*p_)) return false;  // '(', ')' or a NUL
+    if (endsWireAtom(*p_)) return false;  // '(', ')' or a NUL
     const char* start = p_;
     p_ = atomEnd(p_ + 1);
     out = {std::string_view(start, p_), false};
@@ -151,7 +140,7 @@ class Scanner {
   }
 
   // Where next() stopped, at a name's first part: true when it is f or g, a landmark's kind.
-  bool atLandmark() const { return (*p_ == 'f' || *p_ == 'g') && endsAtom(p_[1]); }
+  bool atLandmark() const { return (*p_ == 'f' || *p_ == 'g') && endsWireAtom(p_[1]); }
   // A landmark's whole name, packed as written: from its kind to the ')' that closes it, which is
   // left for close(). The generic reader joins the parts with single spaces ("f r t 10"), and the
   // server writes them so, giving the same text; any other writing of the name holds what no
@@ -159,7 +148,7 @@ class Scanner {
   // misread. False also for names too long for a landmark's.
   bool landmarkName(PackedName& out) {
     const char* start = p_;
-    while (!endsAtoms(*p_)) ++p_;
+    while (!endsWireAtoms(*p_)) ++p_;
     if (*p_ != ')') return false;
     const std::string_view name(start, p_);
     return last_ - start >= 7 ? out.packPadded(name) : out.pack(name);
@@ -168,23 +157,8 @@ class Scanner {
   // The token where next() stopped (not at a ')'). A plain decimal is computed on the way to its
   // end exactly as readWireNumber computes it; anything else is read as a whole atom.
   Value value(double& number) {
-    const char* q = p_;
-    const bool negative = *q == '-';
-    if (negative) ++q;
-    std::uint64_t mantissa = 0;
-    const char* first_digit = q;
-    q = digits(q, mantissa);
-    std::ptrdiff_t count = q - first_digit;
-    int fraction = 0;
-    if (*q == '.') {
-      const char* after_point = ++q;
-      q = digits(q, mantissa);
-      fraction = static_cast<int>(q - after_point);
-      count += fraction;
-    }
-    if (endsAtom(*q) && count >= 1 && count <= 15) {
-      p_ = q;
-      number = plainDecimal(mantissa, fraction, negative);
+    if (const char* end = readPlainDecimal(p_, number)) {
+      p_ = end;
       return Value::Number;
     }
     return unusualValue(number);  // exponents, long mantissas, flags, strings, lists
@@ -192,14 +166,7 @@ class Scanner {
 
  private:
   static const char* atomEnd(const char* q) {
-    while (!endsAtom(*q)) ++q;
-    return q;
-  }
-  // Past the digits from q, adding them to `mantissa` (which may wrap: 16 digits and more are
-  // read again by readWireNumber).
-  static const char* digits(const char* q, std::uint64_t& mantissa) {
-    for (std::uint64_t digit; (digit = static_cast<unsigned char>(*q) - std::uint64_t{'0'}) <= 9; ++q)
-      mantissa = mantissa * 10 + digit;
+    while (!endsWireAtom(*q)) ++q;
     return q;
   }
   Value unusualValue(double& number) {
