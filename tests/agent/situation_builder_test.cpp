@@ -11,17 +11,24 @@
 namespace pg {
 namespace {
 
-// Teammate 8 and opponent 3 seen at time 1, then body senses only, up to `now`.
-WorldModel seenOnceThenBlind(int now) {
+// Number 7 of team Alpha in play on, its body sensed at time 1, and a see at time 1 of one flag and a
+// line (which localise it) with `see`'s other objects.
+WorldModel number7Seeing(VisualObservation see) {
   WorldModel wm("Alpha");
   wm.applyInit({false, Side::Left, 7, PlayMode::PlayOn});
   BodySense body;
   body.time = 1;
   wm.applyBodySense(body);
-  VisualObservation see;
   see.time = 1;
   see.landmarks.push_back({0, 10.0, 0.0, 0.0, 0.0});
   see.lines.push_back({1, 62.5, 90.0});
+  wm.applySee(see);
+  return wm;
+}
+
+// Teammate 8 and opponent 3 seen at time 1, then body senses only, up to `now`.
+WorldModel seenOnceThenBlind(int now) {
+  VisualObservation see;
   SeenPlayer mate, opponent;
   mate.team = "Alpha";
   mate.unum = 8;
@@ -32,7 +39,8 @@ WorldModel seenOnceThenBlind(int now) {
   opponent.dist = 25.0;
   opponent.dir = -10.0;
   see.players = {mate, opponent};
-  wm.applySee(see);
+  WorldModel wm = number7Seeing(see);
+  BodySense body;
   for (int t = 2; t <= now; ++t) {
     body.time = t;
     wm.applyBodySense(body);
@@ -62,15 +70,7 @@ TEST(SituationBuilder, Uva2003KnowsOnlyPlayersSeenInTheLast15Cycles) {
 // Self (number 7) at about (-41.5, 0) sees the ball 12 m ahead and teammates 2..6 at other distances
 // from it: some nearer the ball than self, some farther.
 WorldModel ballAndTeammates(double ball_dir) {
-  WorldModel wm("Alpha");
-  wm.applyInit({false, Side::Left, 7, PlayMode::PlayOn});
-  BodySense body;
-  body.time = 1;
-  wm.applyBodySense(body);
   VisualObservation see;
-  see.time = 1;
-  see.landmarks.push_back({0, 10.0, 0.0, 0.0, 0.0});
-  see.lines.push_back({1, 62.5, 90.0});
   SeenBall ball;
   ball.dist = 12.0;
   ball.dir = ball_dir;
@@ -84,8 +84,7 @@ WorldModel ballAndTeammates(double ball_dir) {
     mate.dir = mates[k].second;
     see.players.push_back(mate);
   }
-  wm.applySee(see);
-  return wm;
+  return number7Seeing(see);
 }
 
 // A teammate's estimate only decides who goes for the ball when it beats our own, so situationFrom
