@@ -2,9 +2,12 @@
 // A growable text buffer for building sensor messages without per-call allocation. Numbers are written
 // exactly as a C++ ostream with default settings writes them (printf "%g": 6 significant digits, no
 // trailing zeros, "-0" for negative zero), which is what rcssserver clients expect byte for byte.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -12,37 +15,57 @@ namespace pg::server {
 
 class MessageBuffer {
  public:
-  MessageBuffer() { text_.reserve(4096); }
+  MessageBuffer() { grow(4096); }
+  MessageBuffer(const MessageBuffer&) = delete;
+  MessageBuffer& operator=(const MessageBuffer&) = delete;
 
-  void clear() { text_.clear(); }
-  std::string_view view() const { return text_; }
-  const std::string& str() const { return text_; }
-  std::size_t size() const { return text_.size(); }
+  void clear() { size_ = 0; }
+  std::string_view view() const { return {data_.get(), size_}; }
+  std::string str() const { return std::string(view()); }
+  std::size_t size() const { return size_; }
 
+  // Every put makes room first and then writes through a plain pointer: a sensor message is a few
+  // hundred short pieces, and std::string's out-of-line append (and its terminator) cost more than
+  // the bytes themselves.
   MessageBuffer& put(char c) {
-    text_.push_back(c);
+    char* at = room(1);
+    *at = c;
+    size_ += 1;
     return *this;
   }
   MessageBuffer& put(std::string_view s) {
-    text_.append(s);
+    char* at = room(s.size());
+    std::memcpy(at, s.data(), s.size());
+    size_ += s.size();
     return *this;
   }
   MessageBuffer& putInt(long long v) {
-    char buf[24];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    text_.append(buf, static_cast<std::size_t>(r.ptr - buf));
+    char* at = room(kMaxNumberChars);
+    size_ += static_cast<std::size_t>(std::to_chars(at, at + kMaxNumberChars, v).ptr - at);
     return *this;
   }
   // Default ostream formatting of a double.
   MessageBuffer& putNumber(double v) {
-    char buf[32];
-    const std::size_t n = formatNumber(v, buf);
-    text_.append(buf, n);
+    char* at = room(kMaxNumberChars);
+    size_ += formatNumber(v, at);
     return *this;
   }
   // A number preceded by one space (the common case inside an object entry).
-  MessageBuffer& spaceNumber(double v) { return put(' ').putNumber(v); }
-  MessageBuffer& spaceInt(long long v) { return put(' ').putInt(v); }
+  MessageBuffer& spaceNumber(double v) {
+    char* at = room(kMaxNumberChars + 1);
+    *at = ' ';
+    size_ += 1 + formatNumber(v, at + 1);
+    return *this;
+  }
+  MessageBuffer& spaceInt(long long v) {
+    char* at = room(kMaxNumberChars + 1);
+    *at = ' ';
+    size_ += static_cast<std::size_t>(std::to_chars(at + 1, at + 1 + kMaxNumberChars, v).ptr - at);
+    return *this;
+  }
+
+  // The most a number takes: formatNumber writes at most 32 bytes, a long long at most 20.
+  static constexpr std::size_t kMaxNumberChars = 32;
 
   // Writes v in "%g" form into out (at least 32 bytes) and returns the length.
   static std::size_t formatNumber(double v, char* out) {
@@ -106,10 +129,23 @@ class MessageBuffer {
     return static_cast<std::size_t>(p + shown - out);
   }
 
- public:
-
  private:
-  std::string text_;
+  // Where the next n bytes go; grows the storage (rarely: it keeps its largest size) when needed.
+  char* room(std::size_t n) {
+    if (capacity_ - size_ < n) [[unlikely]] grow(n);
+    return data_.get() + size_;
+  }
+  [[gnu::noinline]] void grow(std::size_t n) {
+    const std::size_t capacity = std::max(2 * capacity_, size_ + n);
+    auto data = std::make_unique_for_overwrite<char[]>(capacity);
+    if (size_ > 0) std::memcpy(data.get(), data_.get(), size_);
+    data_ = std::move(data);
+    capacity_ = capacity;
+  }
+
+  std::unique_ptr<char[]> data_;
+  std::size_t size_ = 0;
+  std::size_t capacity_ = 0;
 };
 
 // The number as a string (for tests and rare callers).
