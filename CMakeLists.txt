@@ -24,6 +24,16 @@ find_package(Threads REQUIRED)
 # zlib (Debian's zlib1g-dev): the server writes the game log gzipped as it goes
 # (server::game_log_compression), so a series needs no gzip pass over 20 MB after every game.
 find_package(ZLIB REQUIRED)
+# ISA-L's igzip (Debian's libisal-dev) writes the level-1 game logs of a series: a fifth of zlib's
+# CPU for a smaller file, about 2 % of a series game's CPU time (see src/server/log/igzip_writer.h).
+find_path(ISAL_INCLUDE_DIR isa-l/igzip_lib.h)
+find_library(ISAL_LIBRARY isal)
+if(NOT ISAL_INCLUDE_DIR OR NOT ISAL_LIBRARY)
+  message(FATAL_ERROR "ISA-L not found: install Debian's libisal-dev (scripts/setup.sh does)")
+endif()
+add_library(ISAL::isal UNKNOWN IMPORTED)
+set_target_properties(ISAL::isal PROPERTIES IMPORTED_LOCATION "${ISAL_LIBRARY}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${ISAL_INCLUDE_DIR}")
 
 # Warnings for our own targets only; third-party headers come in as SYSTEM.
 add_library(passgrad_warnings INTERFACE)

@@ -18,10 +18,10 @@ while [ $# -gt 0 ]; do
   shift
 done
 
-# zlib: the server writes gzipped game logs; chromium and a font: the replay viewer's tests in a real
+# zlib and ISA-L (igzip, the fast level 1): the server writes gzipped game logs; chromium and a font: the replay viewer's tests in a real
 # browser (src/viewer)
 packages=(g++ cmake make libeigen3-dev libboost-dev libboost-program-options-dev libgtest-dev gnuplot-nox
-          zlib1g-dev chromium fonts-dejavu-core)
+          zlib1g-dev libisal-dev chromium fonts-dejavu-core)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -20,8 +20,9 @@ add_library(server_log
   log/rcg_reader.cpp
   log/rcl_writer.cpp
   log/log_output.cpp
+  log/igzip_writer.cpp
 )
-target_link_libraries(server_log PUBLIC server_sensors common PRIVATE ZLIB::ZLIB passgrad_warnings)
+target_link_libraries(server_log PUBLIC server_sensors common PRIVATE ZLIB::ZLIB ISAL::isal passgrad_warnings)
 
 add_library(server_net net/udp_socket.cpp net/datagram_poller.cpp net/udp_client.cpp net/scripted_players.cpp)
 target_link_libraries(server_net PUBLIC Boost::boost Threads::Threads common PRIVATE passgrad_warnings)

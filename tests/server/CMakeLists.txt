@@ -3,7 +3,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt)
 endif()
 
 passgrad_add_test(server_log_test
-  SOURCES rcg_test.cpp log_names_test.cpp
+  SOURCES rcg_test.cpp log_names_test.cpp log_output_test.cpp
   LIBS server_log ZLIB::ZLIB)
 
 passgrad_add_test(server_sensors_test
