@@ -17,6 +17,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(PASSGRAD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PASSGRAD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(PASSGRAD_SANITIZE "Build with ASan and UBSan" OFF)
+option(PASSGRAD_LTO "Link player and soccer_server with link-time optimisation (GCC, Release)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -41,6 +42,16 @@ target_compile_options(passgrad_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
   -Woverloaded-virtual -Wconversion -Wno-sign-conversion -Wformat=2
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+
+# A series runs 22 players and a server per game: link-time optimisation of those two programs
+# cut a series game's CPU time by about 3 % (six games with --jobs 2, four rounds, the same games).
+# Objects are fat (IR and machine code), so every other program and test links their machine code
+# (-fno-lto: GCC's linker plugin would otherwise optimise every link, minutes more per build).
+if(PASSGRAD_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND NOT PASSGRAD_FUZZ AND NOT PASSGRAD_SANITIZE)
+  add_compile_options(-flto=auto -ffat-lto-objects)
+  add_link_options("$<IF:$<BOOL:$<TARGET_PROPERTY:PASSGRAD_LTO_PROGRAM>>,-flto=auto,-fno-lto>")
+endif()
 
 if(PASSGRAD_FUZZ)
   # Instrument every library for coverage; only the fuzz targets link libFuzzer's main.
