@@ -72,5 +72,31 @@ TEST(MessageBuffer, BuildsMessages) {
   EXPECT_EQ(b.size(), 0u);
 }
 
+// Messages far longer than the first storage (4 KB) grow it without losing or moving a byte, each put
+// writing exactly what an ostream would, and a cleared buffer starts again from nothing.
+TEST(MessageBuffer, GrowsWithoutLosingAByte) {
+  MessageBuffer b;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> number(-200.0, 200.0);
+  std::uniform_int_distribution<int> kind(0, 4);
+  for (int round = 0; round < 3; ++round) {
+    std::ostringstream expected;
+    b.clear();
+    for (int i = 0; i < 20000; ++i) {
+      const double v = std::rint(number(rng) * 100.0) / 100.0;
+      switch (kind(rng)) {
+        case 0: b.put('('); expected << '('; break;
+        case 1: b.put(" ((f r t 30)"); expected << " ((f r t 30)"; break;
+        case 2: b.putInt(static_cast<long long>(v * 1000.0)); expected << static_cast<long long>(v * 1000.0); break;
+        case 3: b.spaceNumber(v); expected << ' ' << v; break;
+        default: b.spaceInt(static_cast<long long>(v)); expected << ' ' << static_cast<long long>(v); break;
+      }
+    }
+    ASSERT_GT(b.size(), 100000u);
+    ASSERT_EQ(b.view(), expected.str());
+    EXPECT_EQ(b.str(), expected.str());
+  }
+}
+
 }  // namespace
 }  // namespace pg::server
