@@ -2,25 +2,18 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
 
+#include "inflated.h"
+
 namespace pg::server {
 namespace {
 
-std::string inflated(const std::string& path) {
-  std::string text;
-  gzFile file = gzopen(path.c_str(), "rb");
-  if (!file) return "(not readable)";
-  char buffer[8192];
-  for (int n; (n = gzread(file, buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
-  gzclose(file);
-  return text;
-}
+using test::inflated;
 
 // About 1.5 MB of log-like lines: several times the writers' 256 KB buffers.
 std::string logLikeText() {

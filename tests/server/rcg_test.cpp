@@ -4,12 +4,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include <zlib.h>
-
 #include "common/params/param_io.h"
 #include "server/log/rcg_reader.h"
 #include "server/log/rcg_writer.h"
 #include "server/log/show_frame.h"
+#include "inflated.h"
 
 namespace pg::server {
 namespace {
@@ -104,16 +103,7 @@ TEST(RcgWriter, WritesAGameAndRenamesItWithTheScore) {
   std::filesystem::remove_all(dir);
 }
 
-// The text a reader gets out of a (possibly gzipped) file.
-std::string inflated(const std::string& path) {
-  std::string text;
-  gzFile file = gzopen(path.c_str(), "rb");
-  if (!file) return text;
-  char buffer[4096];
-  for (int n; (n = gzread(file, buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
-  gzclose(file);
-  return text;
-}
+using test::inflated;
 
 std::string writeShortGame(const ServerParam& sp, WorldState world) {
   PlayerParam pp;
@@ -150,7 +140,7 @@ TEST(RcgWriter, GameLogCompressionWritesTheSameTextGzipped) {
   raw.read(reinterpret_cast<char*>(magic), 2);
   EXPECT_EQ(magic[0], 0x1f);  // a gzip file
   EXPECT_EQ(magic[1], 0x8b);
-  const std::string text = inflated(plain);
+  const std::string text = inflated(plain).value_or("");
   ASSERT_GT(text.size(), 10000u);
   // Only the logged game_log_compression differs.
   std::string expected = text;
