@@ -18,8 +18,8 @@ while [ $# -gt 0 ]; do
   shift
 done
 
-# zlib and ISA-L (igzip, the fast level 1): the server writes gzipped game logs; chromium and a font: the replay viewer's tests in a real
-# browser (src/viewer)
+# zlib and ISA-L (igzip, the fast level 1): the server writes gzipped game logs; chromium and a
+# font: the replay viewer's tests in a real browser (src/viewer)
 packages=(g++ cmake make libeigen3-dev libboost-dev libboost-program-options-dev libgtest-dev gnuplot-nox
           zlib1g-dev libisal-dev chromium fonts-dejavu-core)
 missing=()

@@ -64,10 +64,10 @@ class MessageBuffer {
     return *this;
   }
 
-  // The most a number takes: formatNumber writes at most 32 bytes, a long long at most 20.
+  // The most a number takes: formatNumber writes within it, a long long takes at most 20.
   static constexpr std::size_t kMaxNumberChars = 32;
 
-  // Writes v in "%g" form into out (at least 32 bytes) and returns the length.
+  // Writes v in "%g" form into out (at least kMaxNumberChars bytes) and returns the length.
   static std::size_t formatNumber(double v, char* out) {
     // Fast path: integral values of moderate size print as plain integers (and -0 as "-0").
     if (v == 0.0) {
@@ -80,12 +80,12 @@ class MessageBuffer {
       return 1;
     }
     if (std::fabs(v) < 999999.5 && v == std::trunc(v)) {
-      const auto r = std::to_chars(out, out + 32, static_cast<std::int64_t>(v));
+      const auto r = std::to_chars(out, out + kMaxNumberChars, static_cast<std::int64_t>(v));
       return static_cast<std::size_t>(r.ptr - out);
     }
     if (const std::size_t n = formatFixedSixDigits(v, out)) return n;
     // std::to_chars with a precision is specified as printf's "%.6g" (exactly rounded, locale free).
-    const auto r = std::to_chars(out, out + 32, v, std::chars_format::general, 6);
+    const auto r = std::to_chars(out, out + kMaxNumberChars, v, std::chars_format::general, 6);
     return static_cast<std::size_t>(r.ptr - out);
   }
 
@@ -113,7 +113,7 @@ class MessageBuffer {
     char* p = out;
     if (v < 0) *p++ = '-';
     const auto unit = static_cast<std::uint64_t>(kPow10[decimals]);
-    p = std::to_chars(p, out + 32, digits / unit).ptr;
+    p = std::to_chars(p, out + kMaxNumberChars, digits / unit).ptr;
     std::uint64_t fraction = digits % unit;
     if (fraction == 0) return static_cast<std::size_t>(p - out);
     int shown = decimals;
@@ -150,7 +150,7 @@ class MessageBuffer {
 
 // The number as a string (for tests and rare callers).
 inline std::string formatNumber(double v) {
-  char buf[32];
+  char buf[MessageBuffer::kMaxNumberChars];
   return std::string(buf, MessageBuffer::formatNumber(v, buf));
 }
 
