@@ -7,7 +7,8 @@
 #
 # Usage: scripts/start_team.sh -h HOST -p PORT -t TEAM [player options...]
 #   player options are passed to every build/bin/player unchanged (e.g. --policy greedy --seed 5).
-# Environment: PLAYER_BIN (default build/bin/player), LOG_ROOT (default logs/), START_GAP (extra pause
+# Environment: PLAYER_BIN (default build/bin/player), LOG_ROOT (default runs/team-logs/,
+# beside the experiments' runs/ folders, which git ignores), START_GAP (extra pause
 # between players, default 0 s).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -32,7 +33,7 @@ if [ ! -x "$player_bin" ]; then
   exit 1
 fi
 gap=${START_GAP:-0}
-log_dir=${LOG_ROOT:-$root/logs}/team-$team-$(date +%Y%m%d-%H%M%S)-$$
+log_dir=${LOG_ROOT:-$root/runs/team-logs}/team-$team-$(date +%Y%m%d-%H%M%S)-$$
 mkdir -p "$log_dir" || { echo "start_team: cannot create $log_dir" >&2; exit 1; }
 echo "start_team: team $team on $host:$port, player logs in $log_dir"
 
