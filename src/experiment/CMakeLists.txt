@@ -32,7 +32,13 @@ add_library(experiment
   ablation/ablation_run.cpp
   ablation/ablation_report.cpp
   cli/command_line.cpp
+  cli/table1_plan.cpp
   cli/run_commands.cpp
+  cluster/evaluation_tasks.cpp
+  cluster/workflow.cpp
+  cluster/table1_workflow.cpp
+  cluster/program_output.cpp
+  cluster/slurm_submit.cpp
 )
 target_include_directories(experiment PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(experiment PUBLIC common Threads::Threads Boost::program_options PRIVATE ZLIB::ZLIB passgrad_warnings)

@@ -16,3 +16,14 @@ target_compile_definitions(experiment_test PRIVATE
   EXPERIMENT_FAKE_PLAYER="$<TARGET_FILE:experiment_fake_player>"
   EXPERIMENT_BINARY="$<TARGET_FILE:experiment_main>"
   PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# experiment submit against stand-in sbatch and squeue programs (slurm_stand_ins/), no daemons.
+passgrad_add_test(experiment_slurm_test
+  SOURCES slurm_submit_test.cpp
+  LIBS experiment)
+add_dependencies(experiment_slurm_test experiment_fake_server experiment_fake_player experiment_main)
+target_compile_definitions(experiment_slurm_test PRIVATE
+  EXPERIMENT_FAKE_SERVER="$<TARGET_FILE:experiment_fake_server>"
+  EXPERIMENT_FAKE_PLAYER="$<TARGET_FILE:experiment_fake_player>"
+  EXPERIMENT_BINARY="$<TARGET_FILE:experiment_main>"
+  SLURM_STAND_INS="${CMAKE_CURRENT_SOURCE_DIR}/slurm_stand_ins")

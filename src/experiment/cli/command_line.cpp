@@ -15,8 +15,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: experiment play|learn|evaluate|table1|ablation|report|merge [options]   (experiment COMMAND --help for "
-    "details)";
+    "usage: experiment play|learn|evaluate|table1|ablation|report|merge|submit [options]   (experiment COMMAND "
+    "--help for details)";
 
 struct CommandUsage {
   const char* name;
@@ -34,6 +34,8 @@ constexpr CommandUsage kUsages[] = {
                  "[--games-learn 10] [--games-eval 30] [--checkpoint 10] [--jobs J]"},
     {"report", "usage: experiment report --out runs/NAME [--checkpoints 0,5,10,30,50]"},
     {"merge", "usage: experiment merge --out FILE [--side-column evaluated_side|learning_side] RESULT.csv..."},
+    {"submit", "usage: experiment submit table1 [table1 options] --slurm [--partition P] [--sbatch-arg A]... "
+               "[--dry-run]"},
 };
 
 std::string usageOf(const std::string& command) {
@@ -275,7 +277,7 @@ int defaultTable1Jobs() { return std::thread::hardware_concurrency() >= 2 ? 2 : 
 Command parseTable1(const std::vector<std::string>& args, const InstallPaths& install) {
   GameOptionValues game;
   Table1Command c;
-  std::string out, checkpoints = "0,5,10,30,50";
+  std::string out, checkpoints = "0,5,10,30,50", part;
   double temperature = 0.0;
   po::options_description d("table1 options");
   d.add_options()("help", "print this help")("out", po::value(&out)->required(), "run folder, e.g. runs/NAME")
@@ -287,10 +289,15 @@ Command parseTable1(const std::vector<std::string>& args, const InstallPaths& in
       ("seed", po::value(&c.seed)->default_value(1), "base seed")
       ("checkpoints", po::value(&checkpoints), "N values to evaluate (default 0,5,10,30,50)")
       ("eval-temperature", po::value(&temperature), "greedy temperature (default: the player's, 0.01)")
-      ("reward-baseline", po::value(&c.reward_baseline), "REINFORCE baseline of the learners: none or running_mean");
+      ("reward-baseline", po::value(&c.reward_baseline), "REINFORCE baseline of the learners: none or running_mean")
+      ("part", po::value(&part), "one piece only, as the jobs of `experiment submit` run it: learning, evaluation "
+                                 "(game --eval-game of N = --eval-n, in eval/N/tasks/) or report (collects the "
+                                 "evaluation tasks; fails naming what is missing, else writes the report)")
+      ("eval-n", po::value(&c.part_n), "--part evaluation: the checkpoint N")
+      ("eval-game", po::value(&c.part_game), "--part evaluation: the game");
   addGameOptions(d, game);
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("table1", d)};
-  parse(args, d);
+  const auto vm = parse(args, d);
   c.game = toSettings(game, install);
   c.out = absolute(out);
   c.checkpoints = checkpointsOrFail(checkpoints);
@@ -303,6 +310,66 @@ Command parseTable1(const std::vector<std::string>& args, const InstallPaths& in
   if (temperature > 0.0) c.eval_temperature = temperature;
   if (!c.reward_baseline.empty() && !validRewardBaseline(c.reward_baseline))
     throw ParseFailure{"--reward-baseline must be none or running_mean"};
+  if (part == "learning") c.part = Table1Part::Learning;
+  else if (part == "evaluation") c.part = Table1Part::Evaluation;
+  else if (part == "report") c.part = Table1Part::Report;
+  else if (!part.empty()) throw ParseFailure{"--part must be learning, evaluation or report"};
+  if (c.part == Table1Part::Evaluation) {
+    if (!vm.count("eval-n") || !vm.count("eval-game"))
+      throw ParseFailure{"--part evaluation needs --eval-n N and --eval-game K"};
+    if (std::find(c.checkpoints.begin(), c.checkpoints.end(), c.part_n) == c.checkpoints.end())
+      throw ParseFailure{"--eval-n must be one of --checkpoints"};
+    if (c.part_game < 1 || c.part_game > c.games_eval) throw ParseFailure{"--eval-game must lie in 1..--games-eval"};
+  } else if (vm.count("eval-n") || vm.count("eval-game")) {
+    throw ParseFailure{"--eval-n and --eval-game go with --part evaluation"};
+  }
+  return c;
+}
+
+// `submit EXPERIMENT [its options] --slurm [--partition P] [--sbatch-arg A]... [--dry-run]`: the submit
+// options are taken out wherever they stand, the rest is the experiment's own command line.
+Command parseSubmit(const std::vector<std::string>& args, const InstallPaths& install) {
+  if (args.empty() || args.front() == "--help" || args.front() == "-h")
+    return HelpText{usageOf("submit") + "\n\n"
+                    "Submits the experiment as Slurm jobs and returns: one learning job, one evaluation job array per\n"
+                    "checkpoint (a game per task; N > 0 after the learning job succeeded), and a report job after all\n"
+                    "of them, which writes table1.md / table1.csv and the figures, or fails naming what is missing.\n"
+                    "Submitted again, it submits only what is missing. The jobs, scripts and logs: RUN/slurm/.\n\n"
+                    "  --slurm             submit to Slurm (sbatch and squeue from PATH; the only scheduler so far)\n"
+                    "  --partition P       the partition of every job\n"
+                    "  --sbatch-arg A      one more sbatch option for every job, e.g. --sbatch-arg=--time=02:00:00\n"
+                    "  --dry-run           write the job scripts and print the sbatch calls, submit nothing\n"};
+  const std::string experiment = args.front();
+  if (experiment != "table1")
+    throw ParseFailure{"submit takes table1 (policies and seeds come with their own commands)"};
+  SubmitCommand c;
+  bool slurm = false;
+  const auto value = [&](std::size_t& i, const std::string& option) -> std::string {
+    const std::string& arg = args[i];
+    if (arg.size() > option.size() && arg.compare(0, option.size() + 1, option + "=") == 0)
+      return arg.substr(option.size() + 1);
+    if (i + 1 >= args.size()) throw ParseFailure{option + " needs a value"};
+    return args[++i];
+  };
+  const auto is = [](const std::string& arg, const std::string& option) {
+    return arg == option || arg.rfind(option + "=", 0) == 0;
+  };
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "--slurm") slurm = true;
+    else if (arg == "--dry-run") c.slurm.dry_run = true;
+    else if (is(arg, "--partition")) c.slurm.partition = value(i, "--partition");
+    else if (is(arg, "--sbatch-arg")) c.slurm.sbatch_args.push_back(value(i, "--sbatch-arg"));
+    else if (is(arg, "--part") || is(arg, "--eval-n") || is(arg, "--eval-game"))
+      throw ParseFailure{arg + " is for the jobs that submit makes, not for submit"};
+    else c.table1_args.push_back(arg);
+  }
+  if (!slurm) throw ParseFailure{"submit needs --slurm (the only scheduler so far)"};
+  Command parsed = parseTable1(c.table1_args, install);
+  if (auto* help = std::get_if<HelpText>(&parsed)) return *help;
+  c.table1 = std::get<Table1Command>(parsed);
+  c.program = install.bin_dir / "experiment";
+  c.working_dir = fs::current_path();
   return c;
 }
 
@@ -425,6 +492,7 @@ Command parseCommandLine(const std::vector<std::string>& args, const InstallPath
     if (command == "ablation") return parseAblation(rest, install);
     if (command == "report") return parseReport(rest);
     if (command == "merge") return parseMerge(rest);
+    if (command == "submit") return parseSubmit(rest, install);
     if (command == "--help" || command == "help" || command == "-h") return HelpText{kUsage};
     return UsageError{"unknown command '" + command + "'", kUsage};
   } catch (const po::error& e) {

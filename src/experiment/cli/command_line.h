@@ -44,6 +44,9 @@ struct EvaluateCommand {
   std::optional<double> temperature;
 };
 
+// One piece of a table1, as a cluster job runs it (experiment submit); Whole: all of it, here.
+enum class Table1Part { Whole, Learning, Evaluation, Report };
+
 struct Table1Command {
   GameSettings game;
   std::filesystem::path out;
@@ -54,6 +57,9 @@ struct Table1Command {
   std::vector<int> checkpoints = {0, 5, 10, 30, 50};
   std::optional<double> eval_temperature;
   std::string reward_baseline;
+  Table1Part part = Table1Part::Whole;
+  int part_n = 0;     // Evaluation: the checkpoint N ...
+  int part_game = 0;  // ... and the game of its series
 };
 
 struct AblationCommand {
@@ -80,6 +86,22 @@ struct MergeCommand {
   std::vector<std::filesystem::path> inputs;
 };
 
+// The scheduler options of `experiment submit`.
+struct SlurmOptions {
+  std::string partition;                // --partition; empty: the cluster's default
+  std::vector<std::string> sbatch_args; // --sbatch-arg, each given to every sbatch call as it is
+  bool dry_run = false;                 // write the scripts and print the sbatch calls, submit nothing
+};
+
+// `experiment submit table1 ... --slurm`: the experiment as a workflow of Slurm jobs.
+struct SubmitCommand {
+  Table1Command table1;
+  std::vector<std::string> table1_args;  // as given (less the submit options): every job runs them
+  SlurmOptions slurm;
+  std::filesystem::path program;         // this experiment program: the jobs run it by this path
+  std::filesystem::path working_dir;     // the folder submit ran in: the jobs start there
+};
+
 struct HelpText {
   std::string text;
 };
@@ -90,7 +112,7 @@ struct UsageError {
 };
 
 using Command = std::variant<PlayCommand, LearnCommand, EvaluateCommand, Table1Command, AblationCommand,
-                             ReportCommand, MergeCommand, HelpText, UsageError>;
+                             ReportCommand, MergeCommand, SubmitCommand, HelpText, UsageError>;
 
 // Where the binaries and conf/ are found when no option says otherwise.
 struct InstallPaths {

@@ -8,6 +8,10 @@
 #include <iostream>
 
 #include "experiment/ablation/ablation_run.h"
+#include "experiment/cli/table1_plan.h"
+#include "experiment/cluster/evaluation_tasks.h"
+#include "experiment/cluster/slurm_submit.h"
+#include "experiment/cluster/table1_workflow.h"
 #include "experiment/report/run_report.h"
 #include "experiment/results/merge.h"
 #include "experiment/series/profile_file.h"
@@ -144,30 +148,81 @@ int evaluate(const EvaluateCommand& c, std::ostream& log) {
   return 0;
 }
 
-int table1(const Table1Command& c, std::ostream& log) {
-  requirePrograms(c.game);
-  const RunFolderLock lock(c.out);
-  PortAllocator ports = makePorts();
-  std::vector<int> learn_checkpoints;
-  std::copy_if(c.checkpoints.begin(), c.checkpoints.end(), std::back_inserter(learn_checkpoints),
-               [](int n) { return n > 0; });
-  LearningConfig learning = learningConfig(c.out, c.games_learn, c.seed, learn_checkpoints, c.game);
-  learning.reward_baseline = c.reward_baseline;
-  std::vector<PlannedEvaluation> evaluations;
-  for (const int n : c.checkpoints) {
-    EvaluateCommand e;
-    e.game = c.game;
-    if (n > 0) e.weights = LearningLayout(c.out).checkpoint(n);
-    e.out = evaluationFolder(c.out, n);
-    e.games = c.games_eval;
-    e.jobs = c.jobs;
-    e.seed = c.seed;
-    e.temperature = c.eval_temperature;
-    evaluations.push_back({n, evaluationConfig(e)});
+// Moves the finished cluster tasks of every evaluation into its series.
+void collectTasks(const Table1Plan& plan, std::ostream& log) {
+  for (const auto& planned : plan.evaluations) {
+    const auto moved = collectEvaluationTasks(planned.evaluation);
+    if (!moved.empty())
+      log << "table1: " << moved.size() << " evaluation games of N = " << planned.n << " collected from "
+          << (planned.evaluation.out / "tasks").string() << "\n";
   }
-  runTable1Games(learning, evaluations, c.jobs, ports, log);
+}
+
+// "2, 3, 5-7"
+std::string gameList(const std::vector<int>& games) {
+  std::string list = arraySpec(games);
+  for (std::size_t at = list.find(','); at != std::string::npos; at = list.find(',', at + 2)) list.insert(at + 1, " ");
+  return list;
+}
+
+// --part report: what the cluster jobs left, collected; the report only when nothing is missing.
+int table1Report(const Table1Command& c, const Table1Plan& plan, std::ostream& log) {
+  collectTasks(plan, log);
+  std::vector<std::string> missing;
+  const fs::path logs = c.out / "slurm" / "logs";
+  if (const auto games = missingLearningGames(plan.learning); !games.empty())
+    missing.push_back("learning games " + gameList(games) + " (" + (logs / "learning-*.out").string() + ")");
+  for (const auto& planned : plan.evaluations)
+    if (const auto games = missingEvaluationGames(planned.evaluation); !games.empty())
+      missing.push_back("N = " + std::to_string(planned.n) + ": evaluation games " + gameList(games) + " (" +
+                        (logs / ("eval-" + std::to_string(planned.n) + "-*_K.out")).string() + ", K the game)");
+  if (!missing.empty()) {
+    log << "table1: " << c.out.string() << " is not complete, so no report was written; missing:\n";
+    for (const auto& line : missing) log << "  " << line << "\n";
+    log << "table1: submit the same command again to play only these (or run the same table1 here)\n";
+    return 1;
+  }
   for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "table1: wrote " << file.string() << "\n";
   return 0;
+}
+
+int table1(const Table1Command& c, std::ostream& log) {
+  if (c.part != Table1Part::Report) requirePrograms(c.game);
+  Table1Plan plan = table1Plan(c);
+  PortAllocator ports = makePorts();
+  if (c.part == Table1Part::Evaluation) {
+    // One game in a folder of its own (cluster tasks of one series run at once, maybe on many nodes).
+    const PlannedEvaluation* planned = plan.evaluationOf(c.part_n);
+    const EvaluationConfig task = evaluationTask(planned->evaluation, c.part_game);
+    const RunFolderLock lock(task.out);
+    if (evaluationTaskFinished(planned->evaluation, c.part_game) ||
+        hasGame(loadResults(evaluationResults(planned->evaluation.out), evaluationCsvHeader()), c.part_game)) {
+      log << "table1: evaluation game " << c.part_game << " of N = " << c.part_n << " is already played\n";
+      return 0;
+    }
+    runEvaluation(task, ports, log);
+    return 0;
+  }
+  const RunFolderLock lock(c.out);
+  switch (c.part) {
+    case Table1Part::Learning:
+      runLearning(plan.learning, ports, log);
+      return 0;
+    case Table1Part::Report:
+      return table1Report(c, plan, log);
+    default:
+      break;
+  }
+  collectTasks(plan, log);  // games a cluster played count here too
+  runTable1Games(plan.learning, plan.evaluations, c.jobs, ports, log);
+  for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "table1: wrote " << file.string() << "\n";
+  return 0;
+}
+
+int submit(const SubmitCommand& c, std::ostream& out, std::ostream& log) {
+  if (!c.slurm.dry_run) requirePrograms(c.table1.game);
+  const Table1Plan plan = table1Plan(c.table1);
+  return submitWorkflow(table1Workflow(plan, c.table1_args), c.slurm, JobLaunch{c.program, c.working_dir}, out, log);
 }
 
 int ablation(const AblationCommand& c, std::ostream& log) {
@@ -214,6 +269,7 @@ struct Dispatch {
   int operator()(const AblationCommand& c) const { return ablation(c, log); }
   int operator()(const ReportCommand& c) const { return report(c, log); }
   int operator()(const MergeCommand& c) const { return merge(c, log); }
+  int operator()(const SubmitCommand& c) const { return submit(c, out, log); }
   int operator()(const HelpText& h) const {
     out << h.text << "\n";
     return 0;

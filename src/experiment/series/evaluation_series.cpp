@@ -51,13 +51,17 @@ TeamSetup prepareEvaluatedTeam(const EvaluationConfig& config) {
   return team;
 }
 
-std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAllocator& ports, std::ostream& log) {
-  fs::create_directories(config.out);
+std::string evaluationSettingsText(const EvaluationConfig& config) {
   std::ostringstream settings;
   settings << "weights " << (config.weights ? config.weights->string() : std::string("none")) << "\nseed "
            << config.seed << "\ntemperature " << config.temperature.value_or(0.0) << "\nhalf_time "
            << config.game.half_time.value_or(0.0) << "\n" << profileSettingsLine(config.game);
-  checkSettingsFile(config.out / "eval_settings.txt", settings.str());
+  return settings.str();
+}
+
+std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAllocator& ports, std::ostream& log) {
+  fs::create_directories(config.out);
+  checkSettingsFile(config.out / "eval_settings.txt", evaluationSettingsText(config));
   ResultsWriter writer(evaluationResults(config.out), evaluationCsvHeader());
   if (writer.existing().dropped_partial_row)
     log << "evaluate: ignoring a torn last row of " << evaluationResults(config.out) << "\n";
@@ -65,8 +69,11 @@ std::vector<GameRecord> runEvaluation(const EvaluationConfig& config, PortAlloca
   const TeamSetup opponent = randomPassTeam();
 
   std::vector<int> pending;
+  if (config.only_game && (*config.only_game < 1 || *config.only_game > config.games))
+    throw std::runtime_error("evaluation game " + std::to_string(*config.only_game) + " is not one of games 1.." +
+                             std::to_string(config.games));
   for (int game = 1; game <= config.games; ++game)
-    if (!hasGame(writer.existing(), game)) pending.push_back(game);
+    if (!hasGame(writer.existing(), game) && (!config.only_game || game == *config.only_game)) pending.push_back(game);
   std::vector<GameRecord> records = writer.existing().records;
   Progress progress(config.games, config.games - static_cast<int>(pending.size()), log);
 

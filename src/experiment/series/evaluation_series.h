@@ -24,6 +24,8 @@ struct EvaluationConfig {
   GameSettings game;
   // Shared with series that play at the same time (each game holds one); none: `jobs` alone decide.
   GameSlots* slots = nullptr;
+  // Only this game of the series (a cluster task plays one game in a folder of its own); none: all.
+  std::optional<int> only_game;
 };
 
 std::string evaluationCsvHeader();
@@ -33,6 +35,10 @@ inline std::filesystem::path evaluationResults(const std::filesystem::path& out)
 // players do can change the checkpoint; writes out/learning.conf for a non-default temperature).
 TeamSetup prepareEvaluatedTeam(const EvaluationConfig& config);
 TeamSetup randomPassTeam();
+
+// What eval_settings.txt pins (weights, seed, temperature, half time, profile): a resume, or a cluster
+// task's game moved into the series, must have been played with exactly these.
+std::string evaluationSettingsText(const EvaluationConfig& config);
 
 // Plays the missing games; returns all results sorted by game. Throws GameInterrupted, or GameError
 // after the other games were played when some game failed on every attempt.

@@ -1,0 +1,32 @@
+#pragma once
+// A table1 run as a workflow of cluster jobs, each one `experiment table1 ARGS --part ...` with the
+// run's own command line, so that every job plays exactly the games the whole table1 would:
+//   learning  --part learning: the learning games, one after another (only when some are missing)
+//   eval-N    --part evaluation --eval-n N --eval-game {task}: an array, one task per missing game of N;
+//             after the learning job succeeded (N = 0, the random-pass team, needs no checkpoint and
+//             starts at once)
+//   report    --part report, after all of them however they ended: collects the evaluation tasks and
+//             writes table1.md, table1.csv and the figures, or fails naming every missing game
+// A rerun of the same submit finds what is there and makes jobs only for what is missing.
+//
+// An experiment of several seeds, or of other series, adds its jobs with the same pieces:
+// appendTable1Jobs once per seed's run (a key prefix each, without their reports), then its own
+// report job after all of them.
+#include <string>
+#include <vector>
+
+#include "experiment/cli/table1_plan.h"
+#include "experiment/cluster/workflow.h"
+
+namespace pg::experiment {
+
+// Appends the learning and evaluation jobs of `plan` (keys prefixed by `prefix`) and, when
+// `with_report`, its report job; returns the keys of the jobs it appended.
+std::vector<std::string> appendTable1Jobs(Workflow& workflow, const Table1Plan& plan,
+                                          const std::vector<std::string>& table1_args, const std::string& prefix,
+                                          bool with_report);
+
+// The whole workflow of one table1 run; its folder is RUN/slurm.
+Workflow table1Workflow(const Table1Plan& plan, const std::vector<std::string>& table1_args);
+
+}  // namespace pg::experiment
