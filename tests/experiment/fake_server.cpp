@@ -2,7 +2,8 @@
 // the player port, collects the (init TEAM ...) datagrams, writes a game log whose final score follows
 // from player::random_seed, prints the RESULT line and exits. fake::hang=true makes it never end;
 // fake::crash_seed=S makes the game with that seed end without a log or a result (exit code 3);
-// fake::crash_once=FILE does that once: when FILE does not exist yet (it creates it).
+// fake::crash_once=FILE does that once: when FILE does not exist yet (it creates it);
+// fake::end_cycle=C ends the game log at cycle C instead of 6000 (a server stopped early).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -75,9 +76,10 @@ int main(int argc, char** argv) {
   if (teams.size() < 2) teams.resize(2, "null");
   const long left = seed % 3, right = (seed / 3) % 3;
   const auto rcg = dir / (teams[0] + "_" + std::to_string(left) + "-vs-" + teams[1] + "_" + std::to_string(right) + ".rcg");
+  const std::string end = options.count("fake::end_cycle") ? options["fake::end_cycle"] : "6000";
   std::ofstream(dir / "incomplete.rcg") << "ULG6\n(show 1 ((b) 0 0 0 0))\n(team 1 " << teams[0] << ' ' << teams[1]
-                                        << " 0 0)\n(show 6000 ((b) 0 0 0 0))\n(team 6000 " << teams[0] << ' '
-                                        << teams[1] << ' ' << left << ' ' << right << ")\n";
+                                        << " 0 0)\n(show " << end << " ((b) 0 0 0 0))\n(team " << end << ' '
+                                        << teams[0] << ' ' << teams[1] << ' ' << left << ' ' << right << ")\n";
   std::filesystem::rename(dir / "incomplete.rcg", rcg);
   std::ofstream(dir / "fake.rcl") << "text log\n";
   std::cout << "RESULT " << teams[0] << ' ' << left << ' ' << right << ' ' << teams[1] << std::endl;

@@ -241,6 +241,27 @@ TEST(PlayGame, TimeoutStopsEverything) {
   EXPECT_NE(log.find("22 players"), std::string::npos) << log;
 }
 
+TEST(PlayGame, AGameCutShortDoesNotCount) {
+  // A server stopped by a signal (scancel signals every process of a job) writes its final score at
+  // whatever cycle it was: short of the 6000 cycles of two 300 s halves, that is no result.
+  const TempDir dir;
+  PortAllocator ports(defaultFirstPort(), 60000);
+  GameSpec spec = fakeGame(dir.path(), 1);
+  spec.extra_server_args = {"fake::end_cycle=149"};
+  try {
+    playGame(spec, ports, [] { return false; });
+    ADD_FAILURE() << "a game that ended at cycle 149 counted";
+  } catch (const GameError& e) {
+    EXPECT_NE(std::string(e.what()).find("ended at cycle 149 of 6000"), std::string::npos) << e.what();
+  }
+  spec.extra_server_args = {"fake::end_cycle=200"};
+  spec.half_time = 10.0;  // 200 cycles: a full game
+  EXPECT_EQ(playGame(spec, ports, [] { return false; }).score.cycle, 200);
+  // Server options that change the length leave it unknown: no check.
+  spec.extra_server_args = {"fake::end_cycle=149", "server::nr_normal_halfs=1"};
+  EXPECT_EQ(playGame(spec, ports, [] { return false; }).score.cycle, 149);
+}
+
 TEST(PlayGame, StopRequestInterrupts) {
   const TempDir dir;
   PortAllocator ports(defaultFirstPort(), 60000);

@@ -58,6 +58,12 @@ class Game {
     if (should_stop_ && should_stop_()) throw GameInterrupted("interrupted");
     outcome.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
     readScore(outcome);
+    // A server stopped by a signal still ends its game with a final score: our server on SIGTERM, and
+    // Slurm's scancel signals every process of a job, the server maybe before the runner. A game
+    // short of its length is not the experiment's game.
+    if (const auto cycles = expectedCycles(spec_); cycles && outcome.score.cycle < *cycles)
+      throw GameError("the game ended at cycle " + std::to_string(outcome.score.cycle) + " of " +
+                      std::to_string(*cycles) + " (was the server stopped?); a game cut short does not count");
     return outcome;
   }
 
@@ -242,6 +248,16 @@ std::vector<std::string> playerArguments(const TeamSetup& team, int port, int in
   if (team.decision_log) args.insert(args.end(), {"--decision-log", *team.decision_log});
   args.insert(args.end(), team.extra_args.begin(), team.extra_args.end());
   return args;
+}
+
+std::optional<int> expectedCycles(const GameSpec& spec) {
+  // Server options that change the game's length make it unknown here.
+  for (const auto& arg : spec.extra_server_args)
+    if (arg.find("half_time") != std::string::npos || arg.find("nr_normal_halfs") != std::string::npos ||
+        arg.find("simulator_step") != std::string::npos)
+      return std::nullopt;
+  // Two halves of half_time seconds at 10 cycles a second (no extra time, no penalties: serverArguments).
+  return static_cast<int>(2.0 * spec.half_time.value_or(300.0) * 10.0 + 0.5);
 }
 
 std::chrono::seconds effectiveTimeout(const GameSpec& spec) {

@@ -91,6 +91,8 @@ std::vector<std::string> serverArguments(const GameSpec& spec, const PortLease& 
 std::vector<std::string> playerArguments(const TeamSetup& team, int port, int index, std::uint64_t seed);
 
 std::chrono::seconds effectiveTimeout(const GameSpec& spec);
+// The cycle a full game ends at (two halves of half_time); none when server options change the length.
+std::optional<int> expectedCycles(const GameSpec& spec);
 
 // Plays the game; throws GameError (no score, timeout, a child that cannot start) or GameInterrupted
 // (should_stop() became true). Every child is stopped before it returns or throws.
