@@ -5,7 +5,8 @@
 # (compare_runs.py: rows sorted, wall times aside; the games' logs, decisions, weights and the report).
 # Then once more for seed 1 with one evaluation task killed (scancel) while it plays: the report job
 # must fail naming that game, and a second submit of the same command must play only it and give the
-# same run again. Stops the cluster at the end if it started it. Prints `identical` or the first
+# same run again. And a workflow whose learning job fails: the report job must still run and name
+# every game. Stops the cluster at the end if it started it. Prints `identical` or the first
 # difference; exits 0 only when every comparison was identical.
 #
 # table1 on this branch takes one seed (--seed), so the seeds are one table1 run each
@@ -124,6 +125,20 @@ resubmitted=$(awk '/^# submitted/ {n++} n == 2 && !/^#/ {print $2, $3}' "$kill_r
 say "second submit made: $resubmitted"
 compare_runs "$out/local/seed_1" "$kill_run" "seed 1 with a killed task, after the second submit, against local"
 say "killed-task run, first submit to last job of the second: $kill_seconds s"
+
+# 4. A learning job that fails (a player program that exits at once): the arrays after it are
+# cancelled (--kill-on-invalid-dep=yes), and the report job still runs and names every game.
+failing_run=$out/kill/failing_learning
+"$experiment" submit table1 --out "$failing_run" --player /bin/false "${table1_options[@]}" --slurm > /dev/null
+wait_for_jobs "$failing_run"
+report_log=$(ls "$failing_run"/slurm/logs/report-*.out | tail -1)
+if grep -q "learning games 1-2 " "$report_log" && grep -q "N = 2: evaluation games 1-2 " "$report_log" \
+   && ! ls "$failing_run"/slurm/logs/eval-2-* > /dev/null 2>&1; then
+  say "a failed learning job: the N = 2 array was cancelled unrun, the report job named every game"
+else
+  say "a failed learning job was not reported as it should be (its report: $report_log)"
+  failures=$((failures + 1))
+fi
 
 if [ "$failures" -eq 0 ]; then
   echo "identical"
