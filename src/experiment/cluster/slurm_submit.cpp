@@ -1,10 +1,12 @@
 #include "experiment/cluster/slurm_submit.h"
 
 #include <algorithm>
+#include <cctype>
 #include <ctime>
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "experiment/cluster/program_output.h"
 #include "experiment/util/files.h"
