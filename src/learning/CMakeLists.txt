@@ -6,6 +6,11 @@ add_library(learning
   possession_tracker.cpp
   reward_baseline.cpp
   reinforce_learner.cpp
+  reward_registry.cpp
+  inverse_length_reward.cpp
+  remaining_length_reward.cpp
+  territory_reward.cpp
+  goal_reward.cpp
   weights_store.cpp
   episode_log.cpp
   decision_log.cpp

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "learning/reward_rule.h"
+
 namespace pg::learning {
 namespace {
 
@@ -71,6 +73,13 @@ void applyLearningOption(LearningOptions& options, std::string_view name, std::s
     options.learning_rate = positiveNumber(name, value, true);
   } else if (name == "reward_baseline") {
     options.reward_baseline = parseRewardBaseline(value);
+  } else if (name == "reward") {
+    if (!isRewardRule(value)) {
+      std::string known;
+      for (const std::string& rule : rewardRuleNames()) known += (known.empty() ? "" : ", ") + rule;
+      throw LearningOptionsError("reward must be one of " + known + ", got '" + std::string(value) + "'");
+    }
+    options.reward = std::string(value);
   } else if (name == "episode_log") {
     options.episode_log = std::string(value);
   } else if (name == "decision_log") {

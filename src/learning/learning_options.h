@@ -31,6 +31,9 @@ struct LearningOptions {
   double greedy_temperature = 0.01;   // T of the greedy (evaluation) policy
   double learning_rate = 0.1;         // epsilon
   RewardBaseline reward_baseline = RewardBaseline::None;  // the paper's rule
+  // The reward rule's name (reward_rule.h): inverse_length (the paper's -1/L), remaining_length,
+  // territory or goal.
+  std::string reward = "inverse_length";
   // Episode CSV; "{unum}" is replaced by the midfielder's number; "none": no log; empty: in learn
   // mode <weights_dir>/midfielder_{unum}_episodes.csv, in greedy and random mode no log.
   std::string episode_log;
@@ -45,9 +48,9 @@ class LearningOptionsError : public std::runtime_error {
 };
 
 // Sets one option by its conf name (policy, weights_dir, temperature, greedy_temperature,
-// learning_rate, reward_baseline, episode_log, save_every_episodes, decision_log); throws
+// learning_rate, reward_baseline, reward, episode_log, save_every_episodes, decision_log); throws
 // LearningOptionsError for an unknown name or a bad value (T <= 0, eps < 0, non-numbers, a
-// reward_baseline other than none or running_mean).
+// reward_baseline other than none or running_mean, a reward that is no registered rule).
 void applyLearningOption(LearningOptions& options, std::string_view name, std::string_view value);
 
 // Parses conf text on top of `base`; `source` names the text in errors ("learning.conf:7: ...").

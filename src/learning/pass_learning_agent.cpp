@@ -10,7 +10,17 @@ void validate(const LearningOptions& o) {
   if (!(o.temperature > 0.0) || !(o.greedy_temperature > 0.0))
     throw LearningOptionsError("temperatures must be > 0");
   if (!(o.learning_rate >= 0.0)) throw LearningOptionsError("learning_rate must be >= 0");
+  if (!isRewardRule(o.reward)) throw LearningOptionsError("unknown reward '" + o.reward + "'");
 }
+
+// The ball is dead between periods: a waiting episode can no longer lead to a goal (goal_reward.cpp).
+bool isPeriodBreak(PlayMode mode) {
+  return mode == PlayMode::BeforeKickOff || mode == PlayMode::FirstHalfOver || mode == PlayMode::TimeOver;
+}
+
+// A waiting rule holds only the episodes whose reward later play can change: one ended by a goal has
+// its first goal already, one ended by a period break or the game's end can have none.
+bool endsPlay(EpisodeEnd reason) { return reason != EpisodeEnd::OpponentKeeps && reason != EpisodeEnd::RefereeAward; }
 
 // Learn starts from zero weights when the midfielder has no file yet (method.md: initial w = 0).
 // Greedy evaluates learned weights, so a missing file is an error there rather than a silent
@@ -33,7 +43,8 @@ PassLearningAgent::PassLearningAgent(const LearningOptions& options, int self_un
       self_unum_(self_unum),
       record_(initialRecord(options, self_unum)),
       learner_(record_.weights, options.learning_rate, options.reward_baseline,
-               RecentRewards(record_.recent_rewards)) {
+               RecentRewards(record_.recent_rewards)),
+      reward_(makeRewardRule(options.reward)) {
   if (const auto log_path = episodeLogPath(options_, self_unum_); !log_path.empty())
     log_ = std::make_unique<EpisodeLog>(log_path);
   if (const auto path = decisionLogPath(options_, self_unum_); !path.empty()) {
@@ -95,32 +106,87 @@ ActionChoice PassLearningAgent::choosePass(const WorldView& view, std::mt19937_6
   return choice;
 }
 
-std::optional<EpisodeReport> PassLearningAgent::observeCycle(const PossessionObservation& observation) {
+std::vector<EpisodeReport> PassLearningAgent::observe(const PossessionObservation& observation) {
   const PossessionUpdate update = tracker_.observe(observation);
-  std::optional<EpisodeReport> report;
-  if (update.ended && update.ended->team == Team::Us) report = finish(*update.ended);
+  std::vector<EpisodeReport> reports;
+  const bool period_break = observation.play_mode != last_mode_ && isPeriodBreak(observation.play_mode);
+  last_mode_ = observation.play_mode;
+  std::optional<GoalEvent> goal;
+  if (update.goal) goal = GoalEvent{*update.goal, observation.cycle};
+  // The waiting episodes ended before anything this cycle ended, so they are settled first.
+  if (!waiting_.empty()) settleWaiting(observation.cycle, goal, period_break, reports);
+  if (update.ended && update.ended->team == Team::Us) finish(*update.ended, reports);
   // Decisions before a newly begun episode (of either team) belong to no episode of ours any more:
   // they were made in a run of ours that never lasted more than five cycles.
   if (update.began) learner_.discardUpTo(update.began->begin - 1);
-  return report;
+  return reports;
 }
 
-std::optional<EpisodeReport> PassLearningAgent::endGame(int cycle) {
-  if (game_ended_) return std::nullopt;
+std::optional<EpisodeReport> PassLearningAgent::observeCycle(const PossessionObservation& observation) {
+  std::vector<EpisodeReport> reports = observe(observation);
+  if (reports.empty()) return std::nullopt;
+  return reports.front();
+}
+
+std::vector<EpisodeReport> PassLearningAgent::endGameReports(int cycle) {
+  std::vector<EpisodeReport> reports;
+  if (game_ended_) return reports;
   game_ended_ = true;
-  std::optional<EpisodeReport> report;
+  settleWaiting(cycle, std::nullopt, true, reports);
   if (const auto open = tracker_.close(cycle, EpisodeEnd::GameEnd); open && open->team == Team::Us)
-    report = finish(*open);
+    finish(*open, reports);
   if (options_.policy == PolicyMode::Learn) {
     ++record_.games_learned;
     save();
   }
-  return report;
+  return reports;
 }
 
-std::optional<EpisodeReport> PassLearningAgent::finish(const Episode& episode) {
+std::optional<EpisodeReport> PassLearningAgent::endGame(int cycle) {
+  const std::size_t waiting = waiting_.size();
+  std::vector<EpisodeReport> reports = endGameReports(cycle);
+  if (reports.size() <= waiting) return std::nullopt;  // no episode of ours was open
+  return reports.back();
+}
+
+void PassLearningAgent::finish(const Episode& episode, std::vector<EpisodeReport>& reports) {
+  ClosedEpisode closed = learner_.closeEpisode(episode.begin, episode.end);
+  if (reward_->waitCycles() > 0 && !endsPlay(episode.reason) && episode.length() > 0) {
+    waiting_.push_back({episode, std::move(closed)});
+    return;
+  }
+  reports.push_back(settle(episode, closed, std::nullopt));
+}
+
+void PassLearningAgent::settleWaiting(int cycle, const std::optional<GoalEvent>& goal, bool period_break,
+                                      std::vector<EpisodeReport>& reports) {
+  // Oldest first, so that updates are applied in the order the episodes ended.
+  std::vector<WaitingEpisode> still;
+  for (WaitingEpisode& w : waiting_) {
+    const bool expired = cycle - w.episode.end > reward_->waitCycles();
+    if (goal || period_break || expired)
+      reports.push_back(settle(w.episode, w.closed, goal));
+    else
+      still.push_back(std::move(w));
+  }
+  waiting_ = std::move(still);
+}
+
+EpisodeReport PassLearningAgent::settle(const Episode& episode, const ClosedEpisode& closed,
+                                        const std::optional<GoalEvent>& goal) {
   const bool learn = options_.policy == PolicyMode::Learn;
-  const EpisodeUpdateResult result = learner_.finishEpisode(episode.begin, episode.end, learn);
+  EpisodeFacts facts{episode, goal};
+  if (!facts.first_goal_after && episode.reason == EpisodeEnd::Goal && episode.scored_by)
+    facts.first_goal_after = GoalEvent{*episode.scored_by, episode.end};
+  EpisodeUpdateResult result;
+  if (episode.length() > 0) {
+    std::vector<double> rewards;
+    rewards.reserve(closed.decisions.size());
+    for (const RecordedDecision& d : closed.decisions) rewards.push_back(reward_->decisionReward(facts, d.cycle));
+    result = learner_.learnFrom(closed, rewards, episodeReward(*reward_, facts, rewards), learn);
+  } else {
+    result.decisions = closed.decisions.size();  // L <= 0: not learned from (the learner's guard)
+  }
   EpisodeReport report{episode, result.decisions, result.applied, result.reward, result.baseline,
                        learner_.weights()};
   if (episode.length() <= 0) return report;  // not learned from, not logged (r undefined)

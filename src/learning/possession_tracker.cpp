@@ -32,19 +32,22 @@ std::optional<int> PossessionTracker::episodeBegin() const {
   return keep_begin_;
 }
 
-std::optional<Episode> PossessionTracker::endOpen(int cycle, EpisodeEnd reason) {
+std::optional<Episode> PossessionTracker::endOpen(int cycle, EpisodeEnd reason, std::optional<Vec2> ball_at_end) {
   if (!keeper_) return std::nullopt;
   Episode e{*keeper_, keep_begin_, cycle, reason};
+  e.ball_at_begin = keep_begin_ball_;
+  e.ball_at_end = ball_at_end;
   keeper_.reset();
   return e;
 }
 
 std::optional<Episode> PossessionTracker::close(int cycle, EpisodeEnd reason) {
   run_.reset();
-  return endOpen(cycle, reason);
+  return endOpen(cycle, reason, last_ball_);
 }
 
 PossessionUpdate PossessionTracker::observe(const PossessionObservation& observation) {
+  if (observation.ball) last_ball_ = observation.ball;
   PossessionUpdate update = handlePlayMode(observation);
   PossessionUpdate nearest = handleNearest(observation);
   if (!update.ended) update.ended = nearest.ended;
@@ -69,12 +72,17 @@ PossessionUpdate PossessionTracker::handlePlayMode(const PossessionObservation& 
                               : mode == PlayMode::TimeOver ? EpisodeEnd::TimeOver
                                                            : EpisodeEnd::HalfTime;
     update.ended = close(cycle, reason);
+    if (isGoal(mode)) {
+      const Side scorer = mode == PlayMode::GoalLeft ? Side::Left : Side::Right;
+      update.goal = scorer == observation.our_side ? Team::Us : Team::Them;
+      if (update.ended) update.ended->scored_by = update.goal;
+    }
     return update;
   }
   for (Team team : {Team::Us, Team::Them}) {
     const Side opponent_side = team == Team::Us ? opposite(observation.our_side) : observation.our_side;
     if (!ballAwardedTo(mode, opponent_side)) continue;
-    if (keeper_ == team) update.ended = endOpen(cycle, EpisodeEnd::RefereeAward);
+    if (keeper_ == team) update.ended = endOpen(cycle, EpisodeEnd::RefereeAward, last_ball_);
     if (run_ && run_->team == team) run_.reset();  // the ball is no longer this team's to keep
   }
   return update;
@@ -102,13 +110,15 @@ PossessionUpdate PossessionTracker::handleNearest(const PossessionObservation& o
   // standing nearest to it neither begins a run of this team nor breaks the other team's run.
   const Side other_side = team == Team::Us ? opposite(observation.our_side) : observation.our_side;
   if (ballAwardedTo(observation.play_mode, other_side)) return update;
-  if (!run_ || run_->team != team) run_ = Run{team, cycle};
+  if (!run_ || run_->team != team) run_ = Run{team, cycle, last_ball_};
   // Cycles start..cycle are cycle - start + 1 consecutive cycles; "more than five" means >= 6.
   if (keeper_ != team && cycle - run_->start >= kKeepCycles) {
-    if (keeper_ == other(team)) update.ended = endOpen(run_->start, EpisodeEnd::OpponentKeeps);
+    if (keeper_ == other(team)) update.ended = endOpen(run_->start, EpisodeEnd::OpponentKeeps, run_->ball);
     keeper_ = team;
     keep_begin_ = run_->start;
+    keep_begin_ball_ = run_->ball;
     update.began = Episode{team, run_->start, run_->start, EpisodeEnd::OpponentKeeps};
+    update.began->ball_at_begin = run_->ball;
   }
   return update;
 }

@@ -23,6 +23,14 @@ struct Episode {
   int begin = 0;  // first cycle of the keeping run
   int end = 0;    // see EpisodeEnd
   EpisodeEnd reason = EpisodeEnd::OpponentKeeps;
+  // Added for the reward rules (reward_rule.h); none of them changes when an episode begins or ends.
+  // The ball (own frame) where the team began to keep it, at the first cycle of the keeping run, and
+  // where it lost it: at the first cycle of the opponent's run (OpponentKeeps), else in the ending
+  // cycle. The last known position when the ball was not known then; nullopt when none ever was, or
+  // when the observations carry no ball.
+  std::optional<Vec2> ball_at_begin;
+  std::optional<Vec2> ball_at_end;
+  std::optional<Team> scored_by;  // reason Goal: the team that scored
   int length() const { return end - begin; }  // L
 };
 
@@ -32,12 +40,16 @@ struct PossessionObservation {
   NearestToBall nearest = NearestToBall::Unknown;
   PlayMode play_mode = PlayMode::Unknown;
   Side our_side = Side::Left;
+  // The ball in the own frame, when the player knows it (only for the episodes' ball fields).
+  std::optional<Vec2> ball;
 };
 
 // What one observation changed (an episode can end and another begin in the same cycle).
 struct PossessionUpdate {
   std::optional<Episode> ended;
   std::optional<Episode> began;  // `end` not yet meaningful
+  std::optional<Team> goal;      // a goal was announced in this observation (whether or not it ended
+                                 // an episode): the team that scored
 };
 
 // The nearest player to `ball` among self, teammates and opponents of the view; Unknown without a
@@ -60,13 +72,16 @@ class PossessionTracker {
   struct Run {
     Team team;
     int start;
+    std::optional<Vec2> ball;  // at `start`
   };
-  std::optional<Episode> endOpen(int cycle, EpisodeEnd reason);
+  std::optional<Episode> endOpen(int cycle, EpisodeEnd reason, std::optional<Vec2> ball_at_end);
   PossessionUpdate handlePlayMode(const PossessionObservation& observation);
   PossessionUpdate handleNearest(const PossessionObservation& observation);
 
   std::optional<Team> keeper_;   // team with an open episode
   int keep_begin_ = 0;
+  std::optional<Vec2> keep_begin_ball_;
+  std::optional<Vec2> last_ball_;  // the last known ball position (own frame)
   std::optional<Run> run_;       // current run of the same nearest team
   std::optional<int> last_cycle_;
   PlayMode last_mode_ = PlayMode::Unknown;

@@ -9,6 +9,8 @@ passgrad_add_test(learning_tests
     episode_log_test.cpp
     learning_options_test.cpp
     pass_learning_agent_test.cpp
+    reward_rules_test.cpp
+    reward_variants_agent_test.cpp
   LIBS learning)
 # The shipped defaults are part of the product, so one test checks that conf/learning.conf parses to them.
 target_compile_definitions(learning_tests PRIVATE PASSGRAD_LEARNING_CONF="${PROJECT_SOURCE_DIR}/conf/learning.conf")
