@@ -31,11 +31,16 @@ add_library(experiment
   ablation/ablation_variants.cpp
   ablation/ablation_run.cpp
   ablation/ablation_report.cpp
+  policies/policy_set.cpp
+  policies/policy_map.cpp
+  policies/policy_map_report.cpp
+  seeds/seeds_report.cpp
   cli/command_line.cpp
   cli/run_commands.cpp
 )
 target_include_directories(experiment PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(experiment PUBLIC common Threads::Threads Boost::program_options PRIVATE ZLIB::ZLIB passgrad_warnings)
+# learning: the reward rules' names and the weights file format (policies writes weights files).
+target_link_libraries(experiment PUBLIC common learning Threads::Threads Boost::program_options PRIVATE ZLIB::ZLIB passgrad_warnings)
 
 # The executable has the library's name too; its file is build/bin/experiment.
 add_executable(experiment_main main.cpp)

@@ -49,6 +49,7 @@ void runVariant(const AblationConfig& config, const AblationVariant& v, PortAllo
   learning.seed = config.seed;
   learning.checkpoints = {config.checkpoint};
   learning.reward_baseline = v.reward_baseline;
+  learning.reward = config.reward;
   learning.game = game;
   std::vector<PlannedEvaluation> evaluations;
   if (!v.same_n0_as) evaluations.push_back({0, evaluation(config, game, evaluationFolder(dir, 0), std::nullopt)});
@@ -67,6 +68,7 @@ std::vector<fs::path> runAblation(const AblationConfig& config, PortAllocator& p
   settings << "profile " << config.profile_name << "\nagainst " << config.other_name << "\ngames_learn "
            << config.games_learn << "\ngames_eval " << config.games_eval << "\ncheckpoint " << config.checkpoint
            << "\nseed " << config.seed << "\nhalf_time " << config.game.half_time.value_or(0.0) << "\n";
+  if (!config.reward.empty()) settings << "reward " << config.reward << "\n";
   checkSettingsFile(config.out / "ablation_settings.txt", settings.str());
   for (std::size_t k = 0; k < variants.size(); ++k) {
     const std::string label =

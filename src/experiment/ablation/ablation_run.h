@@ -24,6 +24,7 @@ struct AblationConfig {
   int checkpoint = 10;
   int jobs = 1;
   std::uint64_t seed = 1;
+  std::string reward;  // the reward rule of every variant's learners; empty: the player's default
   GameSettings game;  // its profile is replaced by each variant's
 };
 

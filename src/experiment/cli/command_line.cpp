@@ -1,6 +1,7 @@
 #include "experiment/cli/command_line.h"
 
 #include "experiment/series/profile_file.h"
+#include "learning/reward_rule.h"
 
 #include <unistd.h>
 
@@ -15,7 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: experiment play|learn|evaluate|table1|ablation|report|merge [options]   (experiment COMMAND --help for "
+    "usage: experiment play|learn|evaluate|table1|ablation|policies|report|merge [options]   (experiment COMMAND --help for "
     "details)";
 
 struct CommandUsage {
@@ -29,7 +30,9 @@ constexpr CommandUsage kUsages[] = {
     {"learn", "usage: experiment learn --games 50 --out runs/NAME [--seed S] [--server PATH] [--checkpoints 5,10,30,50]"},
     {"evaluate", "usage: experiment evaluate --weights DIR|none --games 30 --out DIR [--jobs J] [--seed S]"},
     {"table1", "usage: experiment table1 --out runs/NAME [--games-learn 50] [--games-eval 30] [--jobs J] "
-               "[--checkpoints 0,5,10,30,50]"},
+               "[--checkpoints 0,5,10,30,50] [--reward RULE] [--seeds 1,2,3]"},
+    {"policies", "usage: experiment policies --out DIR [--policy NAME=w1,w2,w3,w4,w5]... [--from RUN/checkpoints/N]... "
+                 "[--games 30] [--jobs J] [--profile P]"},
     {"ablation", "usage: experiment ablation --out runs/NAME [--profile uva2003] [--against passgrad] "
                  "[--games-learn 10] [--games-eval 30] [--checkpoint 10] [--jobs J]"},
     {"report", "usage: experiment report --out runs/NAME [--checkpoints 0,5,10,30,50]"},
@@ -104,6 +107,18 @@ GameSettings toSettings(const GameOptionValues& v, const InstallPaths& install) 
   }
   return s;
 }
+
+// The learners' reward rule (learning option `reward`); empty means the player's default.
+void requireRewardRule(const std::string& reward) {
+  if (reward.empty() || learning::isRewardRule(reward)) return;
+  std::string known;
+  for (const auto& name : learning::rewardRuleNames()) known += (known.empty() ? "" : ", ") + name;
+  throw ParseFailure{"--reward must be one of " + known};
+}
+
+constexpr const char* kRewardHelp =
+    "reward rule of the learners: inverse_length (the paper's -1/L, the default), remaining_length, territory "
+    "or goal (docs/learning-signal.md)";
 
 std::vector<int> checkpointsOrFail(const std::string& text) {
   const auto list = parseCheckpointList(text);
@@ -216,6 +231,7 @@ Command parseLearn(const std::vector<std::string>& args, const InstallPaths& ins
       ("learning-rate", po::value(&c.learning_rate)->default_value(0.1), "epsilon")
       ("reward-baseline", po::value(&c.reward_baseline), "REINFORCE baseline of the learners: none (the paper's "
                                                          "rule) or running_mean (default: conf/learning.conf)")
+      ("reward", po::value(&c.reward), kRewardHelp)
       ("jobs", po::value(&jobs), "ignored: learning games run one after another");
   addGameOptions(d, game);
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("learn", d)};
@@ -239,6 +255,7 @@ Command parseLearn(const std::vector<std::string>& args, const InstallPaths& ins
   if (c.learning_rate < 0.0) throw ParseFailure{"--learning-rate must not be negative"};
   if (!c.reward_baseline.empty() && !validRewardBaseline(c.reward_baseline))
     throw ParseFailure{"--reward-baseline must be none or running_mean"};
+  requireRewardRule(c.reward);
   return c;
 }
 
@@ -275,7 +292,7 @@ int defaultTable1Jobs() { return std::thread::hardware_concurrency() >= 2 ? 2 : 
 Command parseTable1(const std::vector<std::string>& args, const InstallPaths& install) {
   GameOptionValues game;
   Table1Command c;
-  std::string out, checkpoints = "0,5,10,30,50";
+  std::string out, checkpoints = "0,5,10,30,50", seeds;
   double temperature = 0.0;
   po::options_description d("table1 options");
   d.add_options()("help", "print this help")("out", po::value(&out)->required(), "run folder, e.g. runs/NAME")
@@ -287,10 +304,13 @@ Command parseTable1(const std::vector<std::string>& args, const InstallPaths& in
       ("seed", po::value(&c.seed)->default_value(1), "base seed")
       ("checkpoints", po::value(&checkpoints), "N values to evaluate (default 0,5,10,30,50)")
       ("eval-temperature", po::value(&temperature), "greedy temperature (default: the player's, 0.01)")
-      ("reward-baseline", po::value(&c.reward_baseline), "REINFORCE baseline of the learners: none or running_mean");
+      ("reward-baseline", po::value(&c.reward_baseline), "REINFORCE baseline of the learners: none or running_mean")
+      ("reward", po::value(&c.reward), kRewardHelp)
+      ("seeds", po::value(&seeds), "independent learning runs, e.g. 1,2,3: one table1 per seed in OUT/seed_S "
+                                   "and a combined table (seeds.md, seeds.csv, fig3_seeds.png); replaces --seed");
   addGameOptions(d, game);
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("table1", d)};
-  parse(args, d);
+  const auto vm = parse(args, d);
   c.game = toSettings(game, install);
   c.out = absolute(out);
   c.checkpoints = checkpointsOrFail(checkpoints);
@@ -303,6 +323,13 @@ Command parseTable1(const std::vector<std::string>& args, const InstallPaths& in
   if (temperature > 0.0) c.eval_temperature = temperature;
   if (!c.reward_baseline.empty() && !validRewardBaseline(c.reward_baseline))
     throw ParseFailure{"--reward-baseline must be none or running_mean"};
+  requireRewardRule(c.reward);
+  if (vm.count("seeds")) {
+    const auto list = parseSeedList(seeds);
+    if (!list) throw ParseFailure{"--seeds needs distinct positive numbers like 1,2,3"};
+    if (!vm["seed"].defaulted()) throw ParseFailure{"--seeds replaces --seed: give one of them"};
+    c.seeds = *list;
+  }
   return c;
 }
 
@@ -319,7 +346,8 @@ Command parseAblation(const std::vector<std::string>& args, const InstallPaths& 
       ("jobs", po::value(&c.jobs)->default_value(defaultTable1Jobs()),
        "games played at the same time; from 2 on each variant's N = 0 games run beside its learning "
        "games (default 2, 1 on a one-core machine)")
-      ("seed", po::value(&c.seed)->default_value(1), "base seed");
+      ("seed", po::value(&c.seed)->default_value(1), "base seed")
+      ("reward", po::value(&c.reward), kRewardHelp);
   addGameOptions(d, game);
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("ablation", d)};
   parse(args, d);
@@ -338,6 +366,45 @@ Command parseAblation(const std::vector<std::string>& args, const InstallPaths& 
   requirePositive(c.checkpoint, "--checkpoint");
   requirePositive(c.jobs, "--jobs");
   if (c.checkpoint > c.games_learn) throw ParseFailure{"--checkpoint must not exceed --games-learn"};
+  requireRewardRule(c.reward);
+  return c;
+}
+
+Command parsePolicies(const std::vector<std::string>& args, const InstallPaths& install) {
+  GameOptionValues game;
+  PoliciesCommand c;
+  std::string out;
+  std::vector<std::string> policies, from;
+  double temperature = 0.0;
+  po::options_description d("policies options");
+  d.add_options()("help", "print this help")("out", po::value(&out)->required(), "folder of the map, e.g. runs/map")
+      ("policy", po::value(&policies)->composing(),
+       "NAME=w1,w2,w3,w4,w5, the same w for all four midfielders (repeat it; given, it replaces the default "
+       "set: u1..u5, neg_u1..neg_u5, ones, random)")
+      ("from", po::value(&from)->composing(), "a learned checkpoint, RUN/checkpoints/N or NAME=RUN/checkpoints/N "
+                                              "(repeat it)")
+      ("games", po::value(&c.games)->default_value(30), "games per policy (the same seeds for every policy)")
+      ("jobs", po::value(&c.jobs)->default_value(defaultTable1Jobs()), "games played at the same time (default 2, "
+                                                                       "1 on a one-core machine)")
+      ("seed", po::value(&c.seed)->default_value(1), "base seed (game k gets seed + 100000 + k, for every policy)")
+      ("temperature", po::value(&temperature), "greedy temperature (default: the player's, 0.01)");
+  addGameOptions(d, game);
+  if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("policies", d)};
+  parse(args, d);
+  c.game = toSettings(game, install);
+  c.out = absolute(out);
+  requirePositive(c.games, "--games");
+  requirePositive(c.jobs, "--jobs");
+  if (temperature < 0.0) throw ParseFailure{"--temperature must be positive"};
+  if (temperature > 0.0) c.temperature = temperature;
+  try {
+    std::vector<PolicySpec> given, checkpoints;
+    for (const auto& text : policies) given.push_back(parsePolicyOption(text));
+    for (const auto& text : from) checkpoints.push_back(parseFromOption(text));
+    c.policies = policySet(std::move(given), std::move(checkpoints));
+  } catch (const std::invalid_argument& e) {
+    throw ParseFailure{e.what()};
+  }
   return c;
 }
 
@@ -407,6 +474,24 @@ std::optional<std::vector<int>> parseCheckpointList(const std::string& text) {
   return values;
 }
 
+std::optional<std::vector<int>> parseSeedList(const std::string& text) {
+  std::vector<int> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t comma = text.find(',', start);
+    if (comma == std::string::npos) comma = text.size();
+    const std::string item = text.substr(start, comma - start);
+    if (item.empty() || item.size() > 6 ||
+        !std::all_of(item.begin(), item.end(), [](unsigned char ch) { return std::isdigit(ch); }))
+      return std::nullopt;
+    const int value = std::stoi(item);
+    if (value < 1 || std::find(values.begin(), values.end(), value) != values.end()) return std::nullopt;
+    values.push_back(value);
+    start = comma + 1;
+  }
+  return values;
+}
+
 bool validTeamName(const std::string& name) {
   if (name.empty() || name.size() > 15) return false;
   return std::all_of(name.begin(), name.end(),
@@ -423,6 +508,7 @@ Command parseCommandLine(const std::vector<std::string>& args, const InstallPath
     if (command == "evaluate") return parseEvaluate(rest, install);
     if (command == "table1") return parseTable1(rest, install);
     if (command == "ablation") return parseAblation(rest, install);
+    if (command == "policies") return parsePolicies(rest, install);
     if (command == "report") return parseReport(rest);
     if (command == "merge") return parseMerge(rest);
     if (command == "--help" || command == "help" || command == "-h") return HelpText{kUsage};

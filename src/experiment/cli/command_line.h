@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "experiment/policies/policy_set.h"
 #include "experiment/run/game_runner.h"
 #include "experiment/series/series_settings.h"
 
@@ -31,6 +32,7 @@ struct LearnCommand {
   double temperature = 10.0;
   double learning_rate = 0.1;
   std::string reward_baseline;  // empty: the player's default
+  std::string reward;           // reward rule of the learners (src/learning/reward_rule.h); empty: default
   bool jobs_given = false;
 };
 
@@ -54,6 +56,20 @@ struct Table1Command {
   std::vector<int> checkpoints = {0, 5, 10, 30, 50};
   std::optional<double> eval_temperature;
   std::string reward_baseline;
+  std::string reward;
+  // --seeds: independent learning runs, one table1 each in OUT/seed_S, and the combined table; empty:
+  // the one run of --seed in OUT.
+  std::vector<int> seeds;
+};
+
+struct PoliciesCommand {
+  GameSettings game;
+  std::filesystem::path out;
+  std::vector<PolicySpec> policies;  // policySet(): the random-pass row first
+  int games = 30;
+  int jobs = 1;
+  std::uint64_t seed = 1;
+  std::optional<double> temperature;
 };
 
 struct AblationCommand {
@@ -67,6 +83,7 @@ struct AblationCommand {
   int checkpoint = 10;
   int jobs = 1;
   std::uint64_t seed = 1;
+  std::string reward;  // reward rule of every variant's learners; empty: the default
 };
 
 struct ReportCommand {
@@ -90,7 +107,7 @@ struct UsageError {
 };
 
 using Command = std::variant<PlayCommand, LearnCommand, EvaluateCommand, Table1Command, AblationCommand,
-                             ReportCommand, MergeCommand, HelpText, UsageError>;
+                             PoliciesCommand, ReportCommand, MergeCommand, HelpText, UsageError>;
 
 // Where the binaries and conf/ are found when no option says otherwise.
 struct InstallPaths {
@@ -104,6 +121,9 @@ Command parseCommandLine(const std::vector<std::string>& args, const InstallPath
 
 // "0,5,10" -> {0, 5, 10}; nullopt unless non-negative and strictly increasing.
 std::optional<std::vector<int>> parseCheckpointList(const std::string& text);
+
+// "1,2,3" -> {1, 2, 3}; nullopt unless positive and distinct.
+std::optional<std::vector<int>> parseSeedList(const std::string& text);
 
 // 1-15 characters of letters, digits, '-', '_' (what both servers and our player accept).
 bool validTeamName(const std::string& name);

@@ -8,6 +8,9 @@
 #include <iostream>
 
 #include "experiment/ablation/ablation_run.h"
+#include "experiment/policies/policy_map.h"
+#include "experiment/seeds/seed_runs.h"
+#include "experiment/seeds/seeds_report.h"
 #include "experiment/report/run_report.h"
 #include "experiment/results/merge.h"
 #include "experiment/series/profile_file.h"
@@ -113,6 +116,7 @@ int learn(const LearnCommand& c, std::ostream& log) {
   config.temperature = c.temperature;
   config.learning_rate = c.learning_rate;
   config.reward_baseline = c.reward_baseline;
+  config.reward = c.reward;
   PortAllocator ports = makePorts();
   const auto records = runLearning(config, ports, log);
   const SeriesSummary s = summarize(records);
@@ -144,29 +148,66 @@ int evaluate(const EvaluateCommand& c, std::ostream& log) {
   return 0;
 }
 
-int table1(const Table1Command& c, std::ostream& log) {
-  requirePrograms(c.game);
-  const RunFolderLock lock(c.out);
-  PortAllocator ports = makePorts();
+// One table1 run in `out` with base seed `seed`: the learning, every N's evaluation, the report.
+void table1Run(const Table1Command& c, const fs::path& out, std::uint64_t seed, PortAllocator& ports,
+               std::ostream& log, const std::string& heading) {
   std::vector<int> learn_checkpoints;
   std::copy_if(c.checkpoints.begin(), c.checkpoints.end(), std::back_inserter(learn_checkpoints),
                [](int n) { return n > 0; });
-  LearningConfig learning = learningConfig(c.out, c.games_learn, c.seed, learn_checkpoints, c.game);
+  LearningConfig learning = learningConfig(out, c.games_learn, seed, learn_checkpoints, c.game);
   learning.reward_baseline = c.reward_baseline;
+  learning.reward = c.reward;
   std::vector<PlannedEvaluation> evaluations;
   for (const int n : c.checkpoints) {
     EvaluateCommand e;
     e.game = c.game;
-    if (n > 0) e.weights = LearningLayout(c.out).checkpoint(n);
-    e.out = evaluationFolder(c.out, n);
+    if (n > 0) e.weights = LearningLayout(out).checkpoint(n);
+    e.out = evaluationFolder(out, n);
     e.games = c.games_eval;
     e.jobs = c.jobs;
-    e.seed = c.seed;
+    e.seed = seed;
     e.temperature = c.eval_temperature;
     evaluations.push_back({n, evaluationConfig(e)});
   }
-  runTable1Games(learning, evaluations, c.jobs, ports, log);
-  for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "table1: wrote " << file.string() << "\n";
+  runTable1Games(learning, evaluations, c.jobs, ports, log, heading);
+  for (const auto& file : writeRunReport(out, c.checkpoints, log)) log << heading << ": wrote " << file.string() << "\n";
+}
+
+int table1(const Table1Command& c, std::ostream& log) {
+  requirePrograms(c.game);
+  const RunFolderLock lock(c.out);
+  PortAllocator ports = makePorts();
+  if (c.seeds.empty()) {
+    table1Run(c, c.out, c.seed, ports, log, "table1");
+    return 0;
+  }
+  // Independent runs one after another (each already keeps `jobs` games going); the combined table
+  // after each, so that it can be read while the next seed learns.
+  for (std::size_t k = 0; k < c.seeds.size(); ++k) {
+    const int seed = c.seeds[k];
+    log << "table1: seed " << seed << " (" << k + 1 << " of " << c.seeds.size() << "), base seed " << seedBase(seed)
+        << ", in " << seedFolder(c.out, seed).string() << "\n";
+    table1Run(c, seedFolder(c.out, seed), seedBase(seed), ports, log, "table1 seed " + std::to_string(seed));
+    writeSeedsReport(c.out, c.seeds, c.checkpoints, log);
+  }
+  for (const auto& file : writeSeedsReport(c.out, c.seeds, c.checkpoints, log))
+    log << "table1: wrote " << file.string() << "\n";
+  return 0;
+}
+
+int policies(const PoliciesCommand& c, std::ostream& log) {
+  requirePrograms(c.game);
+  const RunFolderLock lock(c.out);
+  PolicyMapConfig config;
+  config.out = c.out;
+  config.policies = c.policies;
+  config.games = c.games;
+  config.jobs = c.jobs;
+  config.seed = c.seed;
+  config.temperature = c.temperature;
+  config.game = c.game;
+  PortAllocator ports = makePorts();
+  for (const auto& file : runPolicyMap(config, ports, log)) log << "policies: wrote " << file.string() << "\n";
   return 0;
 }
 
@@ -185,6 +226,7 @@ int ablation(const AblationCommand& c, std::ostream& log) {
   config.checkpoint = c.checkpoint;
   config.jobs = c.jobs;
   config.seed = c.seed;
+  config.reward = c.reward;
   config.game = c.game;
   PortAllocator ports = makePorts();
   for (const auto& file : runAblation(config, ports, log)) log << "ablation: wrote " << file.string() << "\n";
@@ -212,6 +254,7 @@ struct Dispatch {
   int operator()(const EvaluateCommand& c) const { return evaluate(c, log); }
   int operator()(const Table1Command& c) const { return table1(c, log); }
   int operator()(const AblationCommand& c) const { return ablation(c, log); }
+  int operator()(const PoliciesCommand& c) const { return policies(c, log); }
   int operator()(const ReportCommand& c) const { return report(c, log); }
   int operator()(const MergeCommand& c) const { return merge(c, log); }
   int operator()(const HelpText& h) const {

@@ -25,6 +25,7 @@ void add(PolicyBehaviour& b, const DecisionRow& d) {
   ++b.passes;
   const Vec2 pass = d.target - d.passer;
   if (pass.x() > 0.0) ++b.forward_passes;
+  if (pass.x() < 0.0) ++b.backward_passes;
   if (d.receiver == kGoalkeeperNumber) ++b.goalkeeper_passes;
   b.advance_sum += pass.x();
   b.length_sum += pass.norm();
@@ -57,6 +58,7 @@ PolicyBehaviour summarizeDecisions(const fs::path& eval_dir) {
     total.dribbles += b.dribbles;
     total.passes += b.passes;
     total.forward_passes += b.forward_passes;
+    total.backward_passes += b.backward_passes;
     total.goalkeeper_passes += b.goalkeeper_passes;
     total.advance_sum += b.advance_sum;
     total.length_sum += b.length_sum;

@@ -15,6 +15,7 @@ struct PolicyBehaviour {
   long dribbles = 0;
   long passes = 0;
   long forward_passes = 0;     // target x > passer x (own frame)
+  long backward_passes = 0;    // target x < passer x (goalkeeper passes are mostly among them)
   long goalkeeper_passes = 0;  // receiver number 1
   double advance_sum = 0.0;    // sum over passes of target x - passer x
   double length_sum = 0.0;     // sum over passes of |target - passer|

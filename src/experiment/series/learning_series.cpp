@@ -81,6 +81,9 @@ std::vector<GameRecord> runLearning(const LearningConfig& config, PortAllocator&
            << config.learning_rate << "\nhalf_time " << config.game.half_time.value_or(0.0) << "\n"
            << profileSettingsLine(config.game);
   if (!config.reward_baseline.empty()) settings << "reward_baseline " << config.reward_baseline << "\n";
+  // Only a reward other than the player's default is written, so that the settings files of runs made
+  // before the option existed still match.
+  if (!config.reward.empty()) settings << "reward " << config.reward << "\n";
   checkSettingsFile(config.out / "learn_settings.txt", settings.str());
   ResultsWriter writer(layout.results(), learningCsvHeader());
   std::vector<GameRecord> records = writer.existing().records;
@@ -89,6 +92,7 @@ std::vector<GameRecord> runLearning(const LearningConfig& config, PortAllocator&
   TeamSetup learner{kLearningTeam, "learn", layout.weights(), config.temperature, config.learning_rate,
                     (layout.episodes() / "mf_{unum}.csv").string(), {}, std::nullopt};
   if (!config.reward_baseline.empty()) learner.extra_args = {"--reward-baseline", config.reward_baseline};
+  if (!config.reward.empty()) learner.extra_args.insert(learner.extra_args.end(), {"--reward", config.reward});
   const TeamSetup random_team{kRandomTeam, "random", std::nullopt, std::nullopt, std::nullopt, std::string("none"), {},
                               std::nullopt};
 

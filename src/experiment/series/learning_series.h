@@ -21,6 +21,7 @@ struct LearningConfig {
   double temperature = 10.0;
   double learning_rate = 0.1;
   std::string reward_baseline;  // none | running_mean for the learners; empty: the player's default
+  std::string reward;           // the learners' reward rule (--reward of the player); empty: its default
   GameSettings game;
   // Called after game k's row (and its checkpoint, if any) is written; also for the games an earlier
   // run finished, so that a resumed table1 knows at once which checkpoints exist.
