@@ -248,10 +248,13 @@ void PlayerAgent::observePossession(const Situation& s) {
   obs.our_side = s.our_side;
   obs.nearest = learning::nearestToBall(worldViewFrom(s), s.ball_known ? std::optional<Vec2>(s.ball_pos)
                                                                        : std::nullopt);
-  if (auto report = learner_->observeCycle(obs); report && log_.enabled(LogLevel::Info)) {
+  obs.ball = s.ball_known ? std::optional<Vec2>(s.ball_pos) : std::nullopt;
+  // A waiting reward rule (goal) can settle several episodes in one cycle.
+  for (const auto& report : learner_->observe(obs)) {
+    if (!log_.enabled(LogLevel::Info)) break;
     std::ostringstream text;
-    text << "episode " << report->episode.begin << ".." << report->episode.end << " decisions "
-         << report->decisions << " reward " << report->reward << (report->learned ? " learned" : "");
+    text << "episode " << report.episode.begin << ".." << report.episode.end << " decisions "
+         << report.decisions << " reward " << report.reward << (report.learned ? " learned" : "");
     log(LogLevel::Info, text.str());
   }
 }

@@ -17,6 +17,7 @@ constexpr const char* kUsage =
     "              [--log-level off|error|info|debug|trace] [--reconnect UNUM]\n"
     "              [--policy learn|greedy|random] [--weights DIR] [--temperature T] [--learning-rate EPS]\n"
     "              [--episode-log FILE] [--decision-log FILE] [--reward-baseline none|running_mean]\n"
+    "              [--reward inverse_length|remaining_length|territory|goal]\n"
     "              [--profile uva2003|passgrad|FILE] [base-team settings of a profile: see conf/profiles]";
 
 // Options that may appear on the command line and in the conf file.
@@ -49,6 +50,8 @@ po::options_description describe(PlayerOptions& o) {
       ("set-play-urgency", po::value(&o.set_play_urgency_cycles), "cycles before a second taker goes")
       ("version", po::value(&o.version), "protocol version")
       ("reward-baseline", po::value<std::string>(), "REINFORCE baseline: none or running_mean")
+      ("reward", po::value<std::string>(),
+       "reward rule: inverse_length (the paper's -1/L), remaining_length, territory or goal")
       ("profile", po::value(&o.profile), "base-team profile: a name in conf/profiles, a file, or none")
       ("known-player-confidence", po::value(&o.base.known_player_confidence),
        "players count as known from this confidence on (0..1; 0: any remembered player)")
@@ -200,7 +203,8 @@ OptionsResult parsePlayerOptions(const std::vector<std::string>& args, const std
     const std::pair<const char*, const char*> learning_names[] = {
         {"policy", "policy"}, {"weights", "weights_dir"}, {"temperature", "temperature"},
         {"learning-rate", "learning_rate"}, {"episode-log", "episode_log"},
-        {"decision-log", "decision_log"}, {"reward-baseline", "reward_baseline"}};
+        {"decision-log", "decision_log"}, {"reward-baseline", "reward_baseline"},
+        {"reward", "reward"}};
     for (const auto& [option, name] : learning_names)
       if (vm.count(option)) learning::applyLearningOption(o.learning, name, vm[option].as<std::string>());
   } catch (const learning::LearningOptionsError& e) {

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 #include "learning/reward_rule.h"
@@ -46,9 +47,10 @@ bool isRewardRule(std::string_view name) {
 std::unique_ptr<RewardRule> makeRewardRule(std::string_view name) {
   for (const Registration& r : kRules)
     if (name == r.name) return r.make();
-  std::string known;
-  for (const Registration& r : kRules) known += (known.empty() ? "" : ", ") + std::string(r.name);
-  throw std::invalid_argument("unknown reward '" + std::string(name) + "' (known: " + known + ")");
+  std::string message = "unknown reward '";
+  message.append(name).append("' (known:");
+  for (std::size_t i = 0; i < std::size(kRules); ++i) message.append(i == 0 ? " " : ", ").append(kRules[i].name);
+  throw std::invalid_argument(message.append(")"));
 }
 
 }  // namespace pg::learning

@@ -102,6 +102,25 @@ TEST(PlayerOptions, LearningOptionsOverrideTheLearningConf) {
   EXPECT_EQ(l.decision_log, "/tmp/d_{unum}.csv");
 }
 
+TEST(PlayerOptions, TheRewardRuleComesFromTheConfOrTheCommandLine) {
+  const auto path = std::filesystem::temp_directory_path() / "pg_reward_test.conf";
+  { std::ofstream(path) << "reward = goal\n"; }
+  const auto from_conf = parsePlayerOptions(std::vector<std::string>{"--conf", "/dev/null", "--learning-conf", path.string()});
+  const auto from_line = parsePlayerOptions(
+      std::vector<std::string>{"--conf", "/dev/null", "--learning-conf", path.string(), "--reward", "territory"});
+  const auto bad = parsePlayerOptions(std::vector<std::string>{"--conf", "/dev/null", "--reward", "length"});
+  const auto plain = parsePlayerOptions(std::vector<std::string>{"--conf", "/dev/null", "--learning-conf", "/nonexistent"});
+  std::filesystem::remove(path);
+  ASSERT_TRUE(std::holds_alternative<PlayerOptions>(from_conf)) << std::get<OptionsError>(from_conf).message;
+  ASSERT_TRUE(std::holds_alternative<PlayerOptions>(from_line)) << std::get<OptionsError>(from_line).message;
+  EXPECT_EQ(std::get<PlayerOptions>(from_conf).learning.reward, "goal");
+  EXPECT_EQ(std::get<PlayerOptions>(from_line).learning.reward, "territory");
+  ASSERT_TRUE(std::holds_alternative<OptionsError>(bad));
+  EXPECT_NE(std::get<OptionsError>(bad).message.find("remaining_length"), std::string::npos);
+  ASSERT_TRUE(std::holds_alternative<PlayerOptions>(plain)) << std::get<OptionsError>(plain).message;
+  EXPECT_EQ(std::get<PlayerOptions>(plain).learning.reward, "inverse_length");
+}
+
 TEST(PlayerOptions, ProjectConfFilesAreValid) {
   const std::string root = PASSGRAD_SOURCE_DIR;
   // Its profile (conf/profiles/) is found under the project root, as the player finds it.
