@@ -59,6 +59,9 @@ TEST(SeedRuns, Table1TakesTheSeedListAndTheReward) {
     ASSERT_TRUE(std::get_if<UsageError>(&e)) << bad;
     EXPECT_NE(std::get<UsageError>(e).message.find("--seeds"), std::string::npos) << bad;
   }
+  const auto report = parseCommandLine({"report", "--out", "/tmp/r", "--seeds", "2,5"}, kInstall);
+  ASSERT_TRUE(std::get_if<ReportCommand>(&report));
+  EXPECT_EQ(std::get<ReportCommand>(report).seeds, (std::vector<int>{2, 5}));
   const auto both = parseCommandLine({"table1", "--out", "/tmp/r", "--seeds", "1,2", "--seed", "4"}, kInstall);
   ASSERT_TRUE(std::get_if<UsageError>(&both));
   EXPECT_NE(std::get<UsageError>(both).message.find("replaces --seed"), std::string::npos);

@@ -35,7 +35,7 @@ constexpr CommandUsage kUsages[] = {
                  "[--games 30] [--jobs J] [--profile P]"},
     {"ablation", "usage: experiment ablation --out runs/NAME [--profile uva2003] [--against passgrad] "
                  "[--games-learn 10] [--games-eval 30] [--checkpoint 10] [--jobs J]"},
-    {"report", "usage: experiment report --out runs/NAME [--checkpoints 0,5,10,30,50]"},
+    {"report", "usage: experiment report --out runs/NAME [--checkpoints 0,5,10,30,50] [--seeds 1,2,3]"},
     {"merge", "usage: experiment merge --out FILE [--side-column evaluated_side|learning_side] RESULT.csv..."},
 };
 
@@ -410,14 +410,21 @@ Command parsePolicies(const std::vector<std::string>& args, const InstallPaths& 
 
 Command parseReport(const std::vector<std::string>& args) {
   ReportCommand c;
-  std::string out, checkpoints = "0,5,10,30,50";
+  std::string out, checkpoints = "0,5,10,30,50", seeds;
   po::options_description d("report options");
   d.add_options()("help", "print this help")("out", po::value(&out)->required(), "run folder")
-      ("checkpoints", po::value(&checkpoints), "N values (default 0,5,10,30,50)");
+      ("checkpoints", po::value(&checkpoints), "N values (default 0,5,10,30,50)")
+      ("seeds", po::value(&seeds), "the seeds of a table1 --seeds folder: each OUT/seed_S's report and the "
+                                   "combined one");
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("report", d)};
-  parse(args, d);
+  const auto vm = parse(args, d);
   c.out = absolute(out);
   c.checkpoints = checkpointsOrFail(checkpoints);
+  if (vm.count("seeds")) {
+    const auto list = parseSeedList(seeds);
+    if (!list) throw ParseFailure{"--seeds needs distinct positive numbers like 1,2,3"};
+    c.seeds = *list;
+  }
   return c;
 }
 

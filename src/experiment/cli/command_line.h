@@ -89,6 +89,7 @@ struct AblationCommand {
 struct ReportCommand {
   std::filesystem::path out;
   std::vector<int> checkpoints = {0, 5, 10, 30, 50};
+  std::vector<int> seeds;  // a `table1 --seeds` folder: every seed's report and the combined one
 };
 
 struct MergeCommand {

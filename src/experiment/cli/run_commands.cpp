@@ -234,7 +234,15 @@ int ablation(const AblationCommand& c, std::ostream& log) {
 }
 
 int report(const ReportCommand& c, std::ostream& log) {
-  for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "report: wrote " << file.string() << "\n";
+  if (c.seeds.empty()) {
+    for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "report: wrote " << file.string() << "\n";
+    return 0;
+  }
+  for (const int seed : c.seeds)
+    for (const auto& file : writeRunReport(seedFolder(c.out, seed), c.checkpoints, log))
+      log << "report: wrote " << file.string() << "\n";
+  for (const auto& file : writeSeedsReport(c.out, c.seeds, c.checkpoints, log))
+    log << "report: wrote " << file.string() << "\n";
   return 0;
 }
 
