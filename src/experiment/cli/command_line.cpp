@@ -1,6 +1,7 @@
 #include "experiment/cli/command_line.h"
 
 #include "experiment/series/profile_file.h"
+#include "learning/reward_rule.h"
 
 #include <unistd.h>
 
@@ -15,8 +16,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: experiment play|learn|evaluate|table1|ablation|report|merge|submit [options]   (experiment COMMAND "
-    "--help for details)";
+    "usage: experiment play|learn|evaluate|table1|ablation|policies|report|merge|submit [options]   (experiment "
+    "COMMAND --help for details)";
 
 struct CommandUsage {
   const char* name;
@@ -29,10 +30,12 @@ constexpr CommandUsage kUsages[] = {
     {"learn", "usage: experiment learn --games 50 --out runs/NAME [--seed S] [--server PATH] [--checkpoints 5,10,30,50]"},
     {"evaluate", "usage: experiment evaluate --weights DIR|none --games 30 --out DIR [--jobs J] [--seed S]"},
     {"table1", "usage: experiment table1 --out runs/NAME [--games-learn 50] [--games-eval 30] [--jobs J] "
-               "[--checkpoints 0,5,10,30,50]"},
+               "[--checkpoints 0,5,10,30,50] [--reward RULE] [--seeds 1,2,3]"},
+    {"policies", "usage: experiment policies --out DIR [--policy NAME=w1,w2,w3,w4,w5]... [--from RUN/checkpoints/N]... "
+                 "[--games 30] [--jobs J] [--profile P]"},
     {"ablation", "usage: experiment ablation --out runs/NAME [--profile uva2003] [--against passgrad] "
                  "[--games-learn 10] [--games-eval 30] [--checkpoint 10] [--jobs J]"},
-    {"report", "usage: experiment report --out runs/NAME [--checkpoints 0,5,10,30,50]"},
+    {"report", "usage: experiment report --out runs/NAME [--checkpoints 0,5,10,30,50] [--seeds 1,2,3]"},
     {"merge", "usage: experiment merge --out FILE [--side-column evaluated_side|learning_side] RESULT.csv..."},
     {"submit", "usage: experiment submit table1 [table1 options] --slurm [--partition P] [--sbatch-arg A]... "
                "[--dry-run]"},
@@ -106,6 +109,18 @@ GameSettings toSettings(const GameOptionValues& v, const InstallPaths& install) 
   }
   return s;
 }
+
+// The learners' reward rule (learning option `reward`); empty means the player's default.
+void requireRewardRule(const std::string& reward) {
+  if (reward.empty() || learning::isRewardRule(reward)) return;
+  std::string known;
+  for (const auto& name : learning::rewardRuleNames()) known += (known.empty() ? "" : ", ") + name;
+  throw ParseFailure{"--reward must be one of " + known};
+}
+
+constexpr const char* kRewardHelp =
+    "reward rule of the learners: inverse_length (the paper's -1/L, the default), remaining_length, territory "
+    "or goal (docs/learning-signal.md)";
 
 std::vector<int> checkpointsOrFail(const std::string& text) {
   const auto list = parseCheckpointList(text);
@@ -218,6 +233,7 @@ Command parseLearn(const std::vector<std::string>& args, const InstallPaths& ins
       ("learning-rate", po::value(&c.learning_rate)->default_value(0.1), "epsilon")
       ("reward-baseline", po::value(&c.reward_baseline), "REINFORCE baseline of the learners: none (the paper's "
                                                          "rule) or running_mean (default: conf/learning.conf)")
+      ("reward", po::value(&c.reward), kRewardHelp)
       ("jobs", po::value(&jobs), "ignored: learning games run one after another");
   addGameOptions(d, game);
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("learn", d)};
@@ -241,6 +257,7 @@ Command parseLearn(const std::vector<std::string>& args, const InstallPaths& ins
   if (c.learning_rate < 0.0) throw ParseFailure{"--learning-rate must not be negative"};
   if (!c.reward_baseline.empty() && !validRewardBaseline(c.reward_baseline))
     throw ParseFailure{"--reward-baseline must be none or running_mean"};
+  requireRewardRule(c.reward);
   return c;
 }
 
@@ -277,7 +294,7 @@ int defaultTable1Jobs() { return std::thread::hardware_concurrency() >= 2 ? 2 : 
 Command parseTable1(const std::vector<std::string>& args, const InstallPaths& install) {
   GameOptionValues game;
   Table1Command c;
-  std::string out, checkpoints = "0,5,10,30,50", part;
+  std::string out, checkpoints = "0,5,10,30,50", part, seeds;
   double temperature = 0.0;
   po::options_description d("table1 options");
   d.add_options()("help", "print this help")("out", po::value(&out)->required(), "run folder, e.g. runs/NAME")
@@ -294,7 +311,10 @@ Command parseTable1(const std::vector<std::string>& args, const InstallPaths& in
                                  "(game --eval-game of N = --eval-n, in eval/N/tasks/) or report (collects the "
                                  "evaluation tasks; fails naming what is missing, else writes the report)")
       ("eval-n", po::value(&c.part_n), "--part evaluation: the checkpoint N")
-      ("eval-game", po::value(&c.part_game), "--part evaluation: the game");
+      ("eval-game", po::value(&c.part_game), "--part evaluation: the game")
+      ("reward", po::value(&c.reward), kRewardHelp)
+      ("seeds", po::value(&seeds), "independent learning runs, e.g. 1,2,3: one table1 per seed in OUT/seed_S "
+                                   "and a combined table (seeds.md, seeds.csv, fig3_seeds.png); replaces --seed");
   addGameOptions(d, game);
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("table1", d)};
   const auto vm = parse(args, d);
@@ -310,6 +330,13 @@ Command parseTable1(const std::vector<std::string>& args, const InstallPaths& in
   if (temperature > 0.0) c.eval_temperature = temperature;
   if (!c.reward_baseline.empty() && !validRewardBaseline(c.reward_baseline))
     throw ParseFailure{"--reward-baseline must be none or running_mean"};
+  requireRewardRule(c.reward);
+  if (vm.count("seeds")) {
+    const auto list = parseSeedList(seeds);
+    if (!list) throw ParseFailure{"--seeds needs distinct positive numbers like 1,2,3"};
+    if (!vm["seed"].defaulted()) throw ParseFailure{"--seeds replaces --seed: give one of them"};
+    c.seeds = *list;
+  }
   if (part == "learning") c.part = Table1Part::Learning;
   else if (part == "evaluation") c.part = Table1Part::Evaluation;
   else if (part == "report") c.part = Table1Part::Report;
@@ -323,6 +350,7 @@ Command parseTable1(const std::vector<std::string>& args, const InstallPaths& in
   } else if (vm.count("eval-n") || vm.count("eval-game")) {
     throw ParseFailure{"--eval-n and --eval-game go with --part evaluation"};
   }
+  if (!c.seeds.empty() && c.part != Table1Part::Whole) throw ParseFailure{"--seeds and --part go separately: a part is one seed's"};
   return c;
 }
 
@@ -368,6 +396,7 @@ Command parseSubmit(const std::vector<std::string>& args, const InstallPaths& in
   Command parsed = parseTable1(c.table1_args, install);
   if (auto* help = std::get_if<HelpText>(&parsed)) return *help;
   c.table1 = std::get<Table1Command>(parsed);
+  if (!c.table1.seeds.empty()) throw ParseFailure{"submit takes one seed (--seed) for now; submit each seed's table1 into OUT/seed_S"};
   c.program = install.bin_dir / "experiment";
   c.working_dir = fs::current_path();
   return c;
@@ -386,7 +415,8 @@ Command parseAblation(const std::vector<std::string>& args, const InstallPaths& 
       ("jobs", po::value(&c.jobs)->default_value(defaultTable1Jobs()),
        "games played at the same time; from 2 on each variant's N = 0 games run beside its learning "
        "games (default 2, 1 on a one-core machine)")
-      ("seed", po::value(&c.seed)->default_value(1), "base seed");
+      ("seed", po::value(&c.seed)->default_value(1), "base seed")
+      ("reward", po::value(&c.reward), kRewardHelp);
   addGameOptions(d, game);
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("ablation", d)};
   parse(args, d);
@@ -405,19 +435,65 @@ Command parseAblation(const std::vector<std::string>& args, const InstallPaths& 
   requirePositive(c.checkpoint, "--checkpoint");
   requirePositive(c.jobs, "--jobs");
   if (c.checkpoint > c.games_learn) throw ParseFailure{"--checkpoint must not exceed --games-learn"};
+  requireRewardRule(c.reward);
+  return c;
+}
+
+Command parsePolicies(const std::vector<std::string>& args, const InstallPaths& install) {
+  GameOptionValues game;
+  PoliciesCommand c;
+  std::string out;
+  std::vector<std::string> policies, from;
+  double temperature = 0.0;
+  po::options_description d("policies options");
+  d.add_options()("help", "print this help")("out", po::value(&out)->required(), "folder of the map, e.g. runs/map")
+      ("policy", po::value(&policies)->composing(),
+       "NAME=w1,w2,w3,w4,w5, the same w for all four midfielders (repeat it; given, it replaces the default "
+       "set: u1..u5, neg_u1..neg_u5, ones, random)")
+      ("from", po::value(&from)->composing(), "a learned checkpoint, RUN/checkpoints/N or NAME=RUN/checkpoints/N "
+                                              "(repeat it)")
+      ("games", po::value(&c.games)->default_value(30), "games per policy (the same seeds for every policy)")
+      ("jobs", po::value(&c.jobs)->default_value(defaultTable1Jobs()), "games played at the same time (default 2, "
+                                                                       "1 on a one-core machine)")
+      ("seed", po::value(&c.seed)->default_value(1), "base seed (game k gets seed + 100000 + k, for every policy)")
+      ("temperature", po::value(&temperature), "greedy temperature (default: the player's, 0.01)");
+  addGameOptions(d, game);
+  if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("policies", d)};
+  parse(args, d);
+  c.game = toSettings(game, install);
+  c.out = absolute(out);
+  requirePositive(c.games, "--games");
+  requirePositive(c.jobs, "--jobs");
+  if (temperature < 0.0) throw ParseFailure{"--temperature must be positive"};
+  if (temperature > 0.0) c.temperature = temperature;
+  try {
+    std::vector<PolicySpec> given, checkpoints;
+    for (const auto& text : policies) given.push_back(parsePolicyOption(text));
+    for (const auto& text : from) checkpoints.push_back(parseFromOption(text));
+    c.policies = policySet(std::move(given), std::move(checkpoints));
+  } catch (const std::invalid_argument& e) {
+    throw ParseFailure{e.what()};
+  }
   return c;
 }
 
 Command parseReport(const std::vector<std::string>& args) {
   ReportCommand c;
-  std::string out, checkpoints = "0,5,10,30,50";
+  std::string out, checkpoints = "0,5,10,30,50", seeds;
   po::options_description d("report options");
   d.add_options()("help", "print this help")("out", po::value(&out)->required(), "run folder")
-      ("checkpoints", po::value(&checkpoints), "N values (default 0,5,10,30,50)");
+      ("checkpoints", po::value(&checkpoints), "N values (default 0,5,10,30,50)")
+      ("seeds", po::value(&seeds), "the seeds of a table1 --seeds folder: each OUT/seed_S's report and the "
+                                   "combined one");
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("report", d)};
-  parse(args, d);
+  const auto vm = parse(args, d);
   c.out = absolute(out);
   c.checkpoints = checkpointsOrFail(checkpoints);
+  if (vm.count("seeds")) {
+    const auto list = parseSeedList(seeds);
+    if (!list) throw ParseFailure{"--seeds needs distinct positive numbers like 1,2,3"};
+    c.seeds = *list;
+  }
   return c;
 }
 
@@ -474,6 +550,24 @@ std::optional<std::vector<int>> parseCheckpointList(const std::string& text) {
   return values;
 }
 
+std::optional<std::vector<int>> parseSeedList(const std::string& text) {
+  std::vector<int> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t comma = text.find(',', start);
+    if (comma == std::string::npos) comma = text.size();
+    const std::string item = text.substr(start, comma - start);
+    if (item.empty() || item.size() > 6 ||
+        !std::all_of(item.begin(), item.end(), [](unsigned char ch) { return std::isdigit(ch); }))
+      return std::nullopt;
+    const int value = std::stoi(item);
+    if (value < 1 || std::find(values.begin(), values.end(), value) != values.end()) return std::nullopt;
+    values.push_back(value);
+    start = comma + 1;
+  }
+  return values;
+}
+
 bool validTeamName(const std::string& name) {
   if (name.empty() || name.size() > 15) return false;
   return std::all_of(name.begin(), name.end(),
@@ -490,6 +584,7 @@ Command parseCommandLine(const std::vector<std::string>& args, const InstallPath
     if (command == "evaluate") return parseEvaluate(rest, install);
     if (command == "table1") return parseTable1(rest, install);
     if (command == "ablation") return parseAblation(rest, install);
+    if (command == "policies") return parsePolicies(rest, install);
     if (command == "report") return parseReport(rest);
     if (command == "merge") return parseMerge(rest);
     if (command == "submit") return parseSubmit(rest, install);

@@ -12,6 +12,9 @@
 #include "experiment/cluster/evaluation_tasks.h"
 #include "experiment/cluster/slurm_submit.h"
 #include "experiment/cluster/table1_workflow.h"
+#include "experiment/policies/policy_map.h"
+#include "experiment/seeds/seed_runs.h"
+#include "experiment/seeds/seeds_report.h"
 #include "experiment/report/run_report.h"
 #include "experiment/results/merge.h"
 #include "experiment/series/profile_file.h"
@@ -117,6 +120,7 @@ int learn(const LearnCommand& c, std::ostream& log) {
   config.temperature = c.temperature;
   config.learning_rate = c.learning_rate;
   config.reward_baseline = c.reward_baseline;
+  config.reward = c.reward;
   PortAllocator ports = makePorts();
   const auto records = runLearning(config, ports, log);
   const SeriesSummary s = summarize(records);
@@ -186,7 +190,8 @@ int table1Report(const Table1Command& c, const Table1Plan& plan, std::ostream& l
   return 0;
 }
 
-int table1(const Table1Command& c, std::ostream& log) {
+// One table1 run, the whole of it or one --part: `c` names its folder and base seed.
+int table1Run(const Table1Command& c, std::ostream& log, const std::string& heading) {
   if (c.part != Table1Part::Report) requirePrograms(c.game);
   Table1Plan plan = table1Plan(c);
   PortAllocator ports = makePorts();
@@ -197,7 +202,7 @@ int table1(const Table1Command& c, std::ostream& log) {
     const RunFolderLock lock(task.out);
     if (evaluationTaskFinished(planned->evaluation, c.part_game) ||
         hasGame(loadResults(evaluationResults(planned->evaluation.out), evaluationCsvHeader()), c.part_game)) {
-      log << "table1: evaluation game " << c.part_game << " of N = " << c.part_n << " is already played\n";
+      log << heading << ": evaluation game " << c.part_game << " of N = " << c.part_n << " is already played\n";
       return 0;
     }
     runEvaluation(task, ports, log);
@@ -214,8 +219,46 @@ int table1(const Table1Command& c, std::ostream& log) {
       break;
   }
   collectTasks(plan, log);  // games a cluster played count here too
-  runTable1Games(plan.learning, plan.evaluations, c.jobs, ports, log);
-  for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "table1: wrote " << file.string() << "\n";
+  runTable1Games(plan.learning, plan.evaluations, c.jobs, ports, log, heading);
+  for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << heading << ": wrote " << file.string() << "\n";
+  return 0;
+}
+
+int table1(const Table1Command& c, std::ostream& log) {
+  if (c.seeds.empty()) return table1Run(c, log, "table1");
+  requirePrograms(c.game);
+  const RunFolderLock lock(c.out);
+  // Independent runs one after another (each already keeps `jobs` games going); the combined table
+  // after each, so that it can be read while the next seed learns.
+  for (std::size_t k = 0; k < c.seeds.size(); ++k) {
+    const int seed = c.seeds[k];
+    Table1Command one = c;
+    one.seeds.clear();
+    one.out = seedFolder(c.out, seed);
+    one.seed = seedBase(seed);
+    log << "table1: seed " << seed << " (" << k + 1 << " of " << c.seeds.size() << "), base seed " << one.seed
+        << ", in " << one.out.string() << "\n";
+    table1Run(one, log, "table1 seed " + std::to_string(seed));
+    writeSeedsReport(c.out, c.seeds, c.checkpoints, log);
+  }
+  for (const auto& file : writeSeedsReport(c.out, c.seeds, c.checkpoints, log))
+    log << "table1: wrote " << file.string() << "\n";
+  return 0;
+}
+
+int policies(const PoliciesCommand& c, std::ostream& log) {
+  requirePrograms(c.game);
+  const RunFolderLock lock(c.out);
+  PolicyMapConfig config;
+  config.out = c.out;
+  config.policies = c.policies;
+  config.games = c.games;
+  config.jobs = c.jobs;
+  config.seed = c.seed;
+  config.temperature = c.temperature;
+  config.game = c.game;
+  PortAllocator ports = makePorts();
+  for (const auto& file : runPolicyMap(config, ports, log)) log << "policies: wrote " << file.string() << "\n";
   return 0;
 }
 
@@ -240,6 +283,7 @@ int ablation(const AblationCommand& c, std::ostream& log) {
   config.checkpoint = c.checkpoint;
   config.jobs = c.jobs;
   config.seed = c.seed;
+  config.reward = c.reward;
   config.game = c.game;
   PortAllocator ports = makePorts();
   for (const auto& file : runAblation(config, ports, log)) log << "ablation: wrote " << file.string() << "\n";
@@ -247,7 +291,15 @@ int ablation(const AblationCommand& c, std::ostream& log) {
 }
 
 int report(const ReportCommand& c, std::ostream& log) {
-  for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "report: wrote " << file.string() << "\n";
+  if (c.seeds.empty()) {
+    for (const auto& file : writeRunReport(c.out, c.checkpoints, log)) log << "report: wrote " << file.string() << "\n";
+    return 0;
+  }
+  for (const int seed : c.seeds)
+    for (const auto& file : writeRunReport(seedFolder(c.out, seed), c.checkpoints, log))
+      log << "report: wrote " << file.string() << "\n";
+  for (const auto& file : writeSeedsReport(c.out, c.seeds, c.checkpoints, log))
+    log << "report: wrote " << file.string() << "\n";
   return 0;
 }
 
@@ -267,6 +319,7 @@ struct Dispatch {
   int operator()(const EvaluateCommand& c) const { return evaluate(c, log); }
   int operator()(const Table1Command& c) const { return table1(c, log); }
   int operator()(const AblationCommand& c) const { return ablation(c, log); }
+  int operator()(const PoliciesCommand& c) const { return policies(c, log); }
   int operator()(const ReportCommand& c) const { return report(c, log); }
   int operator()(const MergeCommand& c) const { return merge(c, log); }
   int operator()(const SubmitCommand& c) const { return submit(c, out, log); }

@@ -25,6 +25,7 @@ Table1Plan table1Plan(const Table1Command& c) {
                [](int n) { return n > 0; });
   learning.game = c.game;
   learning.reward_baseline = c.reward_baseline;
+  learning.reward = c.reward;
   for (const int n : c.checkpoints) {
     EvaluationConfig e;
     e.game = c.game;
