@@ -7,6 +7,7 @@ add_library(agent_core
   action_timing.cpp
   debug_log.cpp
   decision.cpp
+  demeer5.cpp
   intent.cpp
   kick_commitment.cpp
   pass_selector.cpp

@@ -13,6 +13,10 @@ struct ExecutionSettings {
   double chase_reserve = 1500.0;        // stamina kept when going for the ball
   int max_kicks = 3;                    // kicks a pass, shot or clearance plan may still take (1..3)
   skills::PassKick pass;                // end speed and lead of passes (base-team profile)
+  // Base-team profile: kicks by UvA's one-cycle kickTo instead of the kick planner (kick-skill = uva).
+  bool uva_kick = false;
+  // Base-team profile: the head always on the ball, no change_view (look = uva).
+  bool uva_look = false;
 };
 
 BodyCommand bodyCommandFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "agent/demeer5.h"
 #include "agent/set_play.h"
 #include "formations/strategic_position.h"
 
@@ -140,7 +141,7 @@ Situation passOptionsOf(const Situation& s, const DecisionSettings& settings) {
 
 Intent kickableAction(const Situation& s, DecisionContext& c) {
   if (s.self_goalie) return intent::Clear{clearTarget(s)};
-  if (c.formations.roleOf(s.self_unum).kind == RoleKind::Midfielder) {
+  if (c.settings.learners_pass && c.formations.isLearner(s.self_unum)) {
     const PassDecision d = c.passes.choose(passOptionsOf(s, c.settings), c.rng);
     if (d.dribble) return intent::Dribble{Vec2(52.5, 0.0)};
     return intent::Pass{d.receiver_unum, d.target};
@@ -151,6 +152,7 @@ Intent kickableAction(const Situation& s, DecisionContext& c) {
 }
 
 Intent decide(const Situation& s, DecisionContext& c) {
+  if (c.settings.strategy == BaseStrategy::DeMeer5) return decideDeMeer5(s, c);
   if (s.moveAllowed()) {
     const Vec2 home = c.formations.kickOff().home[std::clamp(s.self_unum, 1, kTeamSize) - 1];
     if ((home - s.self_pos).norm() > c.settings.teleport_tolerance) return intent::Teleport{home};

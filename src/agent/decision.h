@@ -15,7 +15,18 @@
 
 namespace pg {
 
+// Which team's rules decide: this project's own (decision.cpp) or UvA Trilearn Base 2003's deMeer5
+// and deMeer5_goalie (demeer5.cpp).
+enum class BaseStrategy { PassGrad, DeMeer5 };
+
 struct DecisionSettings {
+  BaseStrategy strategy = BaseStrategy::PassGrad;
+  // Strategic positions by UvA's WorldModel::getStrategicPosition (dead-ball ball shifts, fastest-player
+  // possession test, 1.5 m offside margin, |y| <= 27.2) instead of strategicPositionOf; deMeer5 only.
+  bool uva_strategic_position = false;
+  // The formation's pass learners choose passes when the ball is theirs (false: nobody passes, every
+  // field player in possession shoots, as in UvA's deMeer5).
+  bool learners_pass = true;
   int set_play_urgency_cycles = 30;  // see isSetPlayTaker
   int goalie_hold_cycles = 5;        // the goalie waits this long with a caught ball, then clears
   double goal_corner_inset = 0.7;    // aim this far inside a goal post

@@ -36,6 +36,13 @@ PlayerAgent::PlayerAgent(PlayerOptions options, FormationSet formations, std::ui
       passes_(std::make_unique<UniformPassSelector>()) {
   execution_.positioning_reserve = options_.stamina_reserve;
   execution_.pass = skills::PassKick{options_.base.pass_end_speed, options_.base.lead_passes};
+  execution_.uva_kick = options_.base.uva_kick;
+  execution_.uva_look = options_.base.uva_look;
+  if (options_.base.uva_stamina) {
+    // UvA's deMeer5 keeps no stamina in reserve; its own thresholds are in the decision.
+    execution_.positioning_reserve = 0.0;
+    execution_.chase_reserve = 0.0;
+  }
   decision_settings_ = decisionSettings();
   wm_.setGoalie(options_.goalie);
   wm_.setGhostRemoval(options_.base.ghost_removal);
@@ -110,7 +117,7 @@ void PlayerAgent::setUpAfterInit() {
   log_.open(options_.team, wm_.unum());
   log(LogLevel::Info, "connected as " + std::string(1, sideChar(wm_.side())) + " " + std::to_string(wm_.unum()) +
                           " (server port " + std::to_string(connection_.peerPort()) + ")");
-  if (formations_.roleOf(wm_.unum()).kind == RoleKind::Midfielder) {
+  if (options_.base.learners_pass && formations_.isLearner(wm_.unum())) {
     try {
       learner_ = std::make_unique<learning::PassLearningAgent>(options_.learning, wm_.unum());
       passes_ = std::make_unique<LearnedPassSelector>(*learner_);
@@ -209,10 +216,14 @@ void PlayerAgent::trackPlayMode() {
 
 void PlayerAgent::act(bool with_done) {
   timing_.acted();
-  const Situation s = situationFrom(wm_, cycles_in_mode_, options_.base.known_player_confidence);
+  const Situation s =
+      situationFrom(wm_, cycles_in_mode_, options_.base.known_player_confidence, options_.base.demeer5);
   if (learner_) observePossession(s);
   DecisionContext context{formations_, *passes_, rng_, decision_settings_};
-  const auto carried = kick_commitment_.carriedOver(timing_.cycleIndex(), s.ball_kickable);
+  auto carried = kick_commitment_.carriedOver(timing_.cycleIndex(), s.ball_kickable);
+  // UvA's kickTo decides every kick afresh (a shot's corner follows the cycle); a pass learner's pass
+  // is still one decision until the ball has left.
+  if (carried && execution_.uva_kick && !std::holds_alternative<intent::Pass>(*carried)) carried.reset();
   const Intent intent = carried ? *carried : decide(s, context);
   // A continued plan must finish within the kicks left (re-planned from scratch every cycle, a
   // three-kick plan would only ever make its first, repositioning kick).
@@ -238,6 +249,9 @@ DecisionSettings PlayerAgent::decisionSettings() const {
   settings.pass_to_goalie = options_.base.pass_to_goalie;
   settings.possession_shift = options_.base.possession_shift;
   settings.max_x_to_ball_when_ours = options_.base.max_x_to_ball_when_ours;
+  settings.strategy = options_.base.demeer5 ? BaseStrategy::DeMeer5 : BaseStrategy::PassGrad;
+  settings.uva_strategic_position = options_.base.uva_strategic_position;
+  settings.learners_pass = options_.base.learners_pass;
   return settings;
 }
 

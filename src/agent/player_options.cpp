@@ -17,7 +17,8 @@ constexpr const char* kUsage =
     "              [--log-level off|error|info|debug|trace] [--reconnect UNUM]\n"
     "              [--policy learn|greedy|random] [--weights DIR] [--temperature T] [--learning-rate EPS]\n"
     "              [--episode-log FILE] [--decision-log FILE] [--reward-baseline none|running_mean]\n"
-    "              [--profile uva2003|passgrad|FILE] [base-team settings of a profile: see conf/profiles]";
+    "              [--profile uva2003|uva2003-demeer5|passgrad|FILE] [base-team settings: see conf/profiles]\n"
+    "              [--formations uva-433|uva-442|passgrad|FILE]";
 
 // Options that may appear on the command line and in the conf file.
 po::options_description describe(PlayerOptions& o) {
@@ -60,7 +61,13 @@ po::options_description describe(PlayerOptions& o) {
        "players behind the ball may go up to it while ours (yes/no)")
       ("pass-end-speed", po::value(&o.base.pass_end_speed), "ball speed at the receiver")
       ("lead-passes", po::value(&o.base.lead_passes), "play passes ahead of a moving receiver (yes/no)")
-      ("ghost-removal", po::value<std::string>(), "missing players in view: fade or cone_edge");
+      ("ghost-removal", po::value<std::string>(), "missing players in view: fade or cone_edge")
+      ("strategy", po::value<std::string>(), "base-team rules: demeer5 (UvA's deMeer5) or passgrad")
+      ("strategic-position", po::value<std::string>(), "strategic positions: uva or passgrad")
+      ("kick-skill", po::value<std::string>(), "kicks: uva (UvA's one-cycle kickTo) or planner")
+      ("look", po::value<std::string>(), "head and view: uva (head on the ball, normal view) or passgrad")
+      ("stamina", po::value<std::string>(), "stamina reserves: uva (none) or passgrad")
+      ("pass-learners", po::value<std::string>(), "the formation's learners pass (formation) or nobody (none)");
   return d;
 }
 
@@ -119,6 +126,20 @@ std::optional<std::string> applyBaseTeamChoices(const po::variables_map& vm, Bas
     if (*v != "fade" && *v != "cone_edge") return "ghost-removal must be fade or cone_edge";
     base.ghost_removal = *v == "fade" ? GhostRemoval::Fade : GhostRemoval::ConeEdge;
   }
+  const std::pair<const char*, std::pair<const char*, const char*>> choices[] = {
+      {"strategy", {"demeer5", "passgrad"}},       {"strategic-position", {"uva", "passgrad"}},
+      {"kick-skill", {"uva", "planner"}},          {"look", {"uva", "passgrad"}},
+      {"stamina", {"uva", "passgrad"}},            {"pass-learners", {"formation", "none"}}};
+  bool* const flags[] = {&base.demeer5, &base.uva_strategic_position, &base.uva_kick,
+                         &base.uva_look, &base.uva_stamina, &base.learners_pass};
+  for (std::size_t i = 0; i < std::size(choices); ++i) {
+    const auto& [name, values] = choices[i];
+    if (const auto v = stringOption(vm, name)) {
+      if (*v != values.first && *v != values.second)
+        return std::string(name) + " must be " + values.first + " or " + values.second;
+      *flags[i] = *v == values.first;
+    }
+  }
   if (!(base.known_player_confidence >= 0.0 && base.known_player_confidence <= 1.0))
     return "known-player-confidence must be in [0, 1]";
   if (!(base.possession_shift >= 0.0 && base.possession_shift <= 20.0)) return "possession-shift must be in [0, 20] m";
@@ -145,10 +166,19 @@ std::optional<std::string> validate(const PlayerOptions& o) {
 
 }  // namespace
 
+std::string formationsFileFor(const std::string& value) {
+  // UvA's deMeer5 formation (FT_433_OFFENSIVE, learners 6-9) and its 4-4-2 FT_DEFENSIVE.
+  if (value == "uva-433") return "conf/formations-uva2003-433.conf";
+  if (value == "uva-442") return "conf/formations-uva2003.conf";
+  if (value == "passgrad") return "conf/formations.conf";
+  return value;
+}
+
 const std::vector<std::string>& profileSettingNames() {
   static const std::vector<std::string> names = {
       "known-player-confidence", "pass-candidates", "goalie-catches-teammates-ball", "formations",
-      "possession-shift", "max-x-to-ball-when-ours", "pass-end-speed", "lead-passes", "ghost-removal"};
+      "possession-shift", "max-x-to-ball-when-ours", "pass-end-speed", "lead-passes", "ghost-removal",
+      "strategy", "strategic-position", "kick-skill", "look", "stamina", "pass-learners"};
   return names;
 }
 
@@ -192,7 +222,7 @@ OptionsResult parsePlayerOptions(const std::vector<std::string>& args, const std
     return fail(e.what());
   }
   if (vm.count("seed")) o.seed = vm["seed"].as<std::uint64_t>();
-  o.formations = resolve(o.formations, project_root);
+  o.formations = resolve(formationsFileFor(o.formations), project_root);
   o.learning_conf = resolve(o.learning_conf, project_root);
 
   try {

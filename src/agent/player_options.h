@@ -24,7 +24,17 @@ struct BaseTeamSettings {
   double pass_end_speed = 1.0;
   bool lead_passes = true;
   GhostRemoval ghost_removal = GhostRemoval::Fade;
+  // The rules of UvA Trilearn Base 2003 (conf/profiles/uva2003-demeer5.conf says what each follows).
+  bool demeer5 = false;                 // strategy = demeer5 (true) or passgrad
+  bool uva_strategic_position = false;  // strategic-position = uva or passgrad
+  bool uva_kick = false;                // kick-skill = uva or planner
+  bool uva_look = false;                // look = uva or passgrad
+  bool uva_stamina = false;             // stamina = uva (no reserves) or passgrad
+  bool learners_pass = true;            // pass-learners = formation or none
 };
+
+// The formations file of a named formation (uva-433, uva-442, passgrad), else `value` itself.
+std::string formationsFileFor(const std::string& value);
 
 // The option names of the settings a profile must set (formations among them).
 const std::vector<std::string>& profileSettingNames();

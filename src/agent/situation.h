@@ -32,6 +32,7 @@ struct Situation {
   bool self_goalie = false;
   Vec2 self_pos = Vec2::Zero();
   double stamina = 8000.0;
+  double recovery = 1.0;
 
   bool ball_known = true;     // the ball's position is recent enough to act on
   Vec2 ball_pos = Vec2::Zero();
@@ -41,6 +42,10 @@ struct Situation {
   // The ball was last touched by one of us (self included): a goalie catch would be a back pass.
   bool ball_last_touched_by_us = false;
   int self_intercept_cycles = -1;         // -1: not within the prediction horizon
+  Vec2 self_intercept_pos = Vec2::Zero(); // where we would reach the ball (when the cycles are known)
+  // UvA's ball races (situationFrom with uva_races): the fewest cycles a known opponent needs to the
+  // ball, looked for no further than our team's best; -1: none that fast, or not computed.
+  int fastest_opponent_cycles = -1;
 
   std::vector<KnownPlayer> teammates;  // self excluded
   std::vector<KnownPlayer> opponents;

@@ -24,7 +24,7 @@ learning::SeenPlayer seen(const KnownPlayer& k) {
 
 }  // namespace
 
-Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_player_confidence) {
+Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_player_confidence, bool uva_races) {
   Situation s;
   s.cycle = wm.cycle();
   s.mode = wm.playMode();
@@ -35,6 +35,7 @@ Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_p
   s.self_goalie = self.goalie;
   s.self_pos = self.pos;
   s.stamina = self.stamina;
+  s.recovery = self.recovery;
   s.ball_known = wm.ballConfidence() >= kBallKnownConfidence;
   s.ball_pos = wm.ball().pos;
   s.ball_vel = wm.ball().vel;
@@ -47,12 +48,14 @@ Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_p
   s.ball_kickable = wm.ballKickable();
   s.ball_catchable = wm.ballCatchable();
   s.ball_last_touched_by_us = wm.ballLastTouchedByUs();
-  s.self_intercept_cycles = wm.selfIntercept().cycles;
+  const InterceptResult own_intercept = wm.selfIntercept();
+  s.self_intercept_cycles = own_intercept.cycles;
+  s.self_intercept_pos = own_intercept.ball_pos;
   const int now = wm.cycle();
   // A teammate's intercept estimate is the dearest part of a cycle's thinking, and only the play-on
   // choice of who goes for the ball (selfInterceptsBall) reads it.
-  const bool intercepts_read =
-      (s.mode == PlayMode::PlayOn || s.mode == PlayMode::DropBall) && s.ball_known && !s.ball_kickable;
+  const bool in_play = s.mode == PlayMode::PlayOn || s.mode == PlayMode::DropBall;
+  const bool intercepts_read = (in_play || (uva_races && !s.moveAllowed())) && s.ball_known && !s.ball_kickable;
   // That choice only asks whether a teammate is faster than we are (ties go to us), so once we have
   // an estimate a teammate's looks no further than one cycle short of it: a teammate who needs longer
   // gets -1, which that choice treats the same as any estimate no shorter than ours.
@@ -73,8 +76,21 @@ Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_p
     if (intercepts_read) k.intercept_cycles = wm.playerIntercept(*p, teammate_horizon).cycles;
     s.teammates.push_back(k);
   }
-  for (const Player* p : opponents)
-    if (known_enough(p)) s.opponents.push_back(known(*p));
+  // Our team's best, for the opponents' horizon: an opponent slower than that changes no race.
+  int ours = s.self_intercept_cycles;
+  for (const KnownPlayer& k : s.teammates)
+    if (k.intercept_cycles >= 0 && (ours < 0 || k.intercept_cycles < ours)) ours = k.intercept_cycles;
+  const bool opponents_read = uva_races && !s.moveAllowed() && s.ball_known;
+  for (const Player* p : opponents) {
+    if (!known_enough(p)) continue;
+    KnownPlayer k = known(*p);
+    if (opponents_read) {
+      k.intercept_cycles = wm.playerIntercept(*p, ours >= 0 ? std::max(ours - 1, 0) : kInterceptHorizon).cycles;
+      if (k.intercept_cycles >= 0 && (s.fastest_opponent_cycles < 0 || k.intercept_cycles < s.fastest_opponent_cycles))
+        s.fastest_opponent_cycles = k.intercept_cycles;
+    }
+    s.opponents.push_back(k);
+  }
   return s;
 }
 

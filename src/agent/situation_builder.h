@@ -12,7 +12,11 @@ inline constexpr double kBallKnownConfidence = 0.85;
 // Players enter the situation when their confidence is above 0 and at least `known_player_confidence`
 // (UvA Trilearn iterates only over players with confidence >= player_conf_thr, 0.85 in its
 // player.conf: seen in the last 15 cycles; 0 keeps every player seen in the last 99 cycles).
-Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_player_confidence = 0.0);
+// uva_races: the intercept estimates UvA's deMeer5 reads (base-team setting strategy = demeer5):
+// teammates' in every mode after kick-off, not only in play, and the fastest opponent's
+// (WorldModel::getFastestInSetTo over all players, for isBallInOurPossesion and the goalie).
+Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_player_confidence = 0.0,
+                        bool uva_races = false);
 
 // The learner's snapshot: every known teammate (self excluded) and opponent.
 learning::WorldView worldViewFrom(const Situation& s);

@@ -23,15 +23,21 @@ struct Formation {
 class FormationSet {
  public:
   FormationSet(std::vector<Role> roles, Formation kick_off, Formation play)
-      : roles_(std::move(roles)), kick_off_(std::move(kick_off)), play_(std::move(play)) {}
+      : roles_(std::move(roles)), kick_off_(std::move(kick_off)), play_(std::move(play)) {
+    for (int u = 1; u <= kTeamSize; ++u) learners_[u - 1] = roleOf(u).kind == RoleKind::Midfielder;
+  }
 
   const Formation& kickOff() const { return kick_off_; }
   const Formation& play() const { return play_; }
   // The role in the play formation of uniform number unum (1..11); unum is clamped into range.
   const Role& roleOf(int unum) const;
   const std::vector<Role>& roles() const { return roles_; }
+  // The pass learners: the midfielders of the play formation, unless the file names them (`learners`).
+  bool isLearner(int unum) const { return unum >= 1 && unum <= kTeamSize && learners_[unum - 1]; }
+  void setLearners(const std::array<bool, kTeamSize>& learners) { learners_ = learners; }
 
  private:
+  std::array<bool, kTeamSize> learners_{};
   std::vector<Role> roles_;
   Formation kick_off_;
   Formation play_;

@@ -62,7 +62,8 @@ class Parser {
     if (w[0] == "role") return role(w);
     if (w[0] == "formation") return formation(w);
     if (w[0] == "player") return player(w);
-    return "unknown keyword '" + std::string(w[0]) + "' (expected role, formation or player)";
+    if (w[0] == "learners") return learners(w);
+    return "unknown keyword '" + std::string(w[0]) + "' (expected role, formation, player or learners)";
   }
 
   FormationLoadResult finish(int last_line) {
@@ -77,7 +78,9 @@ class Parser {
                        "formation '" + f->formation.name + "' has no player " + std::to_string(i + 1));
     if (roles_[play->formation.role[0]].kind != RoleKind::Goalkeeper)
       return error(play->first_line, "player 1 of formation 'play' must be a goalkeeper");
-    return FormationSet(roles_, kick_off->formation, play->formation);
+    FormationSet set(roles_, kick_off->formation, play->formation);
+    if (learners_) set.setLearners(*learners_);
+    return set;
   }
 
   FormationLoadError error(int line_no, const std::string& what) const {
@@ -140,6 +143,22 @@ class Parser {
     return std::nullopt;
   }
 
+  // learners UNUM...: the players that choose passes and learn (instead of the play formation's
+  // midfielders), e.g. 6 7 8 9 of UvA's FT_433_OFFENSIVE, whose 9 is a striker.
+  std::optional<std::string> learners(const std::vector<std::string_view>& w) {
+    if (learners_) return "learners given twice";
+    std::array<bool, kTeamSize> chosen{};
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      const auto unum = toInteger(w[i]);
+      if (!unum || *unum < 2 || *unum > kTeamSize)
+        return "learners: '" + std::string(w[i]) + "' is not a field player's number (2..11)";
+      if (chosen[static_cast<std::size_t>(*unum) - 1]) return "learners: " + std::string(w[i]) + " given twice";
+      chosen[static_cast<std::size_t>(*unum) - 1] = true;
+    }
+    learners_ = chosen;
+    return std::nullopt;
+  }
+
   int findRole(std::string_view name) const {
     for (std::size_t i = 0; i < roles_.size(); ++i)
       if (roles_[i].name == name) return static_cast<int>(i);
@@ -154,6 +173,7 @@ class Parser {
   std::string_view source_;
   std::vector<Role> roles_;
   std::vector<PartialFormation> formations_;
+  std::optional<std::array<bool, kTeamSize>> learners_;
   int current_ = -1;
   int line_no_ = 0;
 };

@@ -3,6 +3,7 @@ add_library(skills
   movement.cpp
   ball_skills.cpp
   goalie_and_look.cpp
+  uva_skills.cpp
 )
 target_include_directories(skills PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skills PUBLIC worldmodel PRIVATE passgrad_warnings)

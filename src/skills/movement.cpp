@@ -26,7 +26,7 @@ double dashPowerWithinBudget(const Self& self, double wanted, const StaminaBudge
 }
 
 BodyCommand dashTo(const WorldModel& wm, const Vec2& target, double tolerance, double max_power,
-                   const StaminaBudget& budget) {
+                   const StaminaBudget& budget, double turn_angle) {
   const Self& self = wm.self();
   const ServerParam& sp = wm.serverParam();
   const Vec2 next = self.pos + self.vel;  // where inertia takes us anyway
@@ -37,10 +37,11 @@ BodyCommand dashTo(const WorldModel& wm, const Vec2& target, double tolerance, d
   const double angle = (directionOf(to_target) - self.body).degrees();
   // A small error is corrected by dashing sideways a little (dir_rate stays above 0.9 up to ~15 deg);
   // a larger one costs less as a turn first.
-  const double allowed = std::max(15.0, std::atan2(tolerance, dist) * kDegPerRad);
+  const double allowed = turn_angle > 0.0 ? turn_angle : std::max(15.0, std::atan2(tolerance, dist) * kDegPerRad);
   if (std::fabs(angle) > allowed) return BodyCommand::turn(turnMomentFor(angle, self, sp));
 
-  const double dir = std::round(angle);
+  // UvA's dashes go along the body (dashToPoint); a direction only where the sideways rule asks it.
+  const double dir = turn_angle > 0.0 ? 0.0 : std::round(angle);
   const double dir_rate = sp.side_dash_rate + (1.0 - sp.side_dash_rate) * (1.0 - std::fabs(dir) / 90.0);
   const double accel_per_power = self.type.dash_power_rate * self.effort * dir_rate;
   // Do not overshoot: aim for a speed no larger than the remaining distance.
@@ -58,12 +59,12 @@ BodyCommand moveBeforeKickOff(const Vec2& position) {
   return BodyCommand::move(Vec2(x, y));
 }
 
-BodyCommand intercept(const WorldModel& wm, const StaminaBudget& budget) {
+BodyCommand intercept(const WorldModel& wm, const StaminaBudget& budget, double max_power) {
   if (wm.ballKickable()) return BodyCommand::none();
   const InterceptResult r = wm.selfIntercept();
   const Vec2 target = r.cycles >= 0 ? r.ball_pos : wm.ballPositionIn(20);
   const double tolerance = wm.self().kickableArea(wm.serverParam()) * 0.5;
-  BodyCommand cmd = dashTo(wm, target, tolerance, wm.serverParam().max_dash_power, budget);
+  BodyCommand cmd = dashTo(wm, target, tolerance, std::min(max_power, wm.serverParam().max_dash_power), budget);
   if (cmd.empty() && r.cycles > 0) {
     // Already where the ball will pass: face it so the next kick is strong.
     cmd = turnBodyTo(wm, wm.ballPositionIn(r.cycles));

@@ -23,15 +23,17 @@ BodyCommand turnBodyTo(const WorldModel& wm, const Vec2& target);
 // Dash power limited so that stamina stays above the reserve (0 if already below).
 double dashPowerWithinBudget(const Self& self, double wanted, const StaminaBudget& budget);
 // Turn towards `target` if off by more than the tolerated angle, else dash (slower when close).
-// Returns an empty command when already within `tolerance` metres.
+// Returns an empty command when already within `tolerance` metres. turn_angle > 0: turn whenever the
+// target is off by more than that many degrees (UvA's moveToPos with player_when_to_turn); 0: the
+// default rule (15 degrees, more when close), a small error being dashed off sideways.
 BodyCommand dashTo(const WorldModel& wm, const Vec2& target, double tolerance = 0.5, double max_power = 100.0,
-                   const StaminaBudget& budget = {});
+                   const StaminaBudget& budget = {}, double turn_angle = 0.0);
 // (move X Y) before kick-off; X is kept inside our half.
 BodyCommand moveBeforeKickOff(const Vec2& position);
 
 // ---- ball ----
 // Run to the earliest reachable point of the ball's path (kick range counts as reached).
-BodyCommand intercept(const WorldModel& wm, const StaminaBudget& budget = {});
+BodyCommand intercept(const WorldModel& wm, const StaminaBudget& budget = {}, double max_power = 100.0);
 // First kick of a plan that sends the ball towards `target` with speed `speed` (clamped to ball_speed_max).
 // At our own set play (kick-off, free kick ...) it plans a single kick: a second touch would be a fault.
 // A multi-kick plan only completes if the same kick is asked for again on the following cycles.
@@ -82,5 +84,19 @@ struct LookCommands {
 LookCommands lookAtBallAndPlay(const WorldModel& wm, const BodyCommand& body_this_cycle);
 // body + the look commands in one set.
 CommandSet withLook(const WorldModel& wm, const BodyCommand& body);
+
+// ---- UvA Trilearn Base 2003's own skills (uva_skills.cpp; base-team profiles uva2003*) ----
+// BasicPlayer::kickTo: one kick decided afresh every cycle. The velocity that reaches `target` with
+// `end_speed` left; beyond ball_speed_max a full-power kick along the line if the ball would leave
+// faster than when_to_kick * ball_accel_max (player_when_to_kick 0.9 in UvA's player.conf), else the
+// ball is stopped (freezeBall) or put in front of the body (kickBallCloseToBody) for the next cycle.
+BodyCommand uvaKickTo(const WorldModel& wm, const Vec2& target, double end_speed, double when_to_kick = 0.9);
+// BasicPlayer::interceptCloseGoalie, its first rule: one dash along the body line (backwards when
+// the server's min_dash_power allows it) that brings the ball's next position within catch reach.
+std::optional<BodyCommand> uvaGoalieInterceptClose(const WorldModel& wm);
+// BasicPlayer::turnNeckToObject(OBJECT_BALL): the head on the ball's next position, given the body
+// command of this cycle; no change_view (UvA keeps the normal view in play). align_with_body:
+// alignNeckWithBody (while searching the ball, before kick-off).
+LookCommands uvaLookAtBall(const WorldModel& wm, const BodyCommand& body_this_cycle, bool align_with_body = false);
 
 }  // namespace pg::skills

@@ -2,7 +2,7 @@
 if(TARGET agent_core AND TARGET learning)
   passgrad_add_test(agent_test
     SOURCES player_options_test.cpp profile_options_test.cpp action_timing_test.cpp decision_test.cpp
-            set_play_test.cpp base_team_decision_test.cpp
+            set_play_test.cpp base_team_decision_test.cpp demeer5_decision_test.cpp
     LIBS agent_core)
   target_compile_definitions(agent_test PRIVATE PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -40,7 +40,8 @@ struct ShortGame {
 
 // A 200-cycle synch game of two teams of `player`s, each player started `gap` after the one before
 // has connected.
-ShortGame playShortGame(const fs::path& dir, std::chrono::milliseconds gap, const std::string& profile = "uva2003") {
+ShortGame playShortGame(const fs::path& dir, std::chrono::milliseconds gap, const std::string& profile = "uva2003",
+                        const std::vector<std::string>& extra_args = {}) {
   const fs::path bin = PASSGRAD_BIN_DIR;
   const fs::path root = PASSGRAD_SOURCE_DIR;
   fs::create_directories(dir);
@@ -69,6 +70,7 @@ ShortGame playShortGame(const fs::path& dir, std::chrono::milliseconds gap, cons
                                     "--learning-conf", (root / "conf/learning.conf").string(),
                                     "--server-timeout", "5"};
       if (unum == 1) args.push_back("--goalie");
+      args.insert(args.end(), extra_args.begin(), extra_args.end());
       const fs::path output = dir / (team + "-" + std::to_string(unum) + ".out");
       players.push_back(spawn(args, output));
       // The numbers follow the connection order: on a loaded machine a fixed gap alone may let a later
@@ -166,6 +168,45 @@ TEST(GameIntegration, TheSameSeedsGiveTheSameGameWhateverTheConnectionTiming) {
   ASSERT_GT(std::count(first.shows.begin(), first.shows.end(), '\n'), 190) << "game logs in " << first_dir;
   EXPECT_TRUE(first.shows == second.shows) << "the games differ; logs in " << first_dir << " and " << second_dir;
   if (!HasFailure()) fs::remove_all(first_dir), fs::remove_all(second_dir);
+}
+
+// UvA's own team (profile uva2003-demeer5): no pass learners, so nobody passes, midfielders
+// included; whoever has the ball kicks it at a goal corner. Read from the players' debug logs, which
+// name each cycle's intent.
+TEST(GameIntegration, UvaDeMeer5PlaysAShortGameInWhichNoMidfielderPasses) {
+  if (!programsBuilt()) GTEST_SKIP() << "needs build/bin/soccer_server and build/bin/player";
+  const fs::path dir = testDir("demeer5");
+  const ShortGame game = playShortGame(dir, std::chrono::milliseconds(15), "uva2003-demeer5",
+                                       {"--log-level", "debug", "--log-dir", (dir / "logs").string()});
+  ASSERT_TRUE(game.server_status.has_value()) << game.server_out;
+  EXPECT_EQ(*game.server_status, 0) << game.server_out;
+  EXPECT_EQ(game.clean_exits, 22) << "player output in " << dir;
+  EXPECT_GT(std::count(game.shows.begin(), game.shows.end(), '\n'), 190);
+  int passes = 0, shots = 0, midfielder_shots = 0, decisions = 0;
+  for (const std::string team : {"Alpha", "Beta"}) {
+    for (int unum = 1; unum <= 11; ++unum) {
+      std::istringstream log(readFile(dir / "logs" / (team + "-" + std::to_string(unum) + ".log")));
+      for (std::string line; std::getline(log, line);) {
+        if (line.find(" -> ") == std::string::npos) continue;
+        ++decisions;
+        if (line.find(" pass -> ") != std::string::npos || line.find(" dribble -> ") != std::string::npos) ++passes;
+        if (line.find(" shoot -> (kick ") != std::string::npos) {
+          ++shots;
+          if (unum >= 6 && unum <= 9) ++midfielder_shots;
+        }
+      }
+    }
+  }
+  EXPECT_GT(decisions, 22 * 150) << "debug logs in " << dir / "logs";
+  EXPECT_EQ(passes, 0);
+  EXPECT_GT(shots, 0);
+  EXPECT_GT(midfielder_shots, 0) << "the midfielders never had the ball: the test shows nothing";
+  // Player 6 stands at UvA's FT_INITIAL spot (-8, 0) at the kick-off, as in profile uva2003.
+  const auto six = kickOffPosition(game.shows, 6);
+  ASSERT_TRUE(six.has_value());
+  EXPECT_NEAR(six->first, -8.0, 1.2);
+  EXPECT_NEAR(six->second, 0.0, 1.2);
+  if (!HasFailure()) fs::remove_all(dir);
 }
 
 }  // namespace

@@ -3,4 +3,5 @@ passgrad_add_test(skills_tests
     kick_planner_test.cpp
     skills_test.cpp
     pass_kick_test.cpp
+    uva_skills_test.cpp
   LIBS skills)

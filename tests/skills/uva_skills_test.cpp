@@ -1,0 +1,87 @@
+// UvA Trilearn Base 2003's skills as our player runs them (base-team profiles uva2003*): the one-cycle
+// kick and the goalkeeper's close intercept, whose backward dash is used only where the server's
+// min_dash_power allows it (rcssserver 13: -100; 19: 0).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "skills/skills.h"
+
+namespace pg::skills {
+namespace {
+
+// We stand at (-10, 0) facing +x (the goalkeeper when asked), the ball seen at (dist, dir).
+WorldModel sceneWithBall(double dist, double dir, double min_dash_power, bool goalie = true) {
+  WorldModel wm("Alpha");
+  wm.applyInit({false, Side::Left, goalie ? 1 : 7, PlayMode::PlayOn});
+  wm.setGoalie(goalie);
+  ServerParam sp;
+  sp.min_dash_power = min_dash_power;
+  wm.applyServerParam(sp);
+  BodySense body;
+  body.time = 1;
+  body.stamina = 8000.0;
+  body.effort = 1.0;
+  wm.applyBodySense(body);
+  VisualObservation see;
+  see.time = 1;
+  see.landmarks.push_back({0, 10.0, 0.0, 0.0, 0.0});  // (f c)
+  see.lines.push_back({1, 62.5, 90.0});               // (l r) straight ahead
+  see.ball = SeenBall{dist, dir, 0.0, 0.0, false};
+  wm.applySee(see);
+  return wm;
+}
+
+TEST(UvaSkills, TheGoalieDashesBackwardsOnlyWhenTheServerAllowsNegativeDashPower) {
+  // The ball 1.5 m straight behind: a backward dash of -100 brings us 0.6 m nearer, within the
+  // catch reach (1.2 m), where the server takes negative power.
+  const WorldModel era13 = sceneWithBall(1.5, 180.0, -100.0);
+  const auto back = uvaGoalieInterceptClose(era13);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->kind, BodyCommand::Kind::Dash);
+  EXPECT_DOUBLE_EQ(back->power, -100.0);
+  EXPECT_DOUBLE_EQ(back->dir, 0.0);
+  // rcssserver 19 (min_dash_power 0) would clip that dash to nothing: no dash is sent, the ordinary
+  // intercept (turn, then run) takes over.
+  const WorldModel era19 = sceneWithBall(1.5, 180.0, 0.0);
+  EXPECT_FALSE(uvaGoalieInterceptClose(era19).has_value());
+  const BodyCommand fallback = intercept(era19);
+  EXPECT_FALSE(fallback.kind == BodyCommand::Kind::Dash && fallback.power < 0.0);
+  // A ball ahead on the body line: a forward dash in both eras, never below min_dash_power.
+  for (double min_power : {-100.0, 0.0}) {
+    const auto ahead = uvaGoalieInterceptClose(sceneWithBall(1.6, 0.0, min_power));
+    ASSERT_TRUE(ahead.has_value()) << min_power;
+    EXPECT_GT(ahead->power, 0.0);
+    EXPECT_LE(ahead->power, 100.0);
+  }
+  // Too far for one dash: nothing.
+  EXPECT_FALSE(uvaGoalieInterceptClose(sceneWithBall(5.0, 180.0, -100.0)).has_value());
+}
+
+TEST(UvaSkills, AShotAtFullSpeedIsOneFullPowerKickWhenTheBallLiesWell) {
+  // The ball 0.5 m ahead, at rest; the target far: beyond ball_speed_max, so a full-power kick along
+  // the line (UvA's accelerateBallToVelocity), the ball leaving at about 2.4 m/cycle.
+  const WorldModel wm = sceneWithBall(0.5, 0.0, 0.0, false);
+  const Vec2 target(52.5, 5.608);
+  const BodyCommand k = uvaKickTo(wm, target, wm.serverParam().ball_speed_max);
+  ASSERT_EQ(k.kind, BodyCommand::Kind::Kick);
+  EXPECT_DOUBLE_EQ(k.power, 100.0);
+  const double wanted = directionOf(target - wm.ball().pos).degrees();
+  EXPECT_NEAR(k.dir, wanted - wm.self().body.degrees(), 0.5);
+  // A ball at the edge of the kickable area behind us kicks too weakly at full power (below
+  // 0.9 * ball_accel_max): UvA first stops it or lays it in front of the body, a weaker kick.
+  const WorldModel badly = sceneWithBall(0.95, 170.0, 0.0, false);
+  const BodyCommand first = uvaKickTo(badly, target, badly.serverParam().ball_speed_max);
+  ASSERT_EQ(first.kind, BodyCommand::Kind::Kick);
+  EXPECT_LT(first.power, 100.0);
+  // A short pass that one kick reaches: the exact power for the velocity that arrives at 1.7.
+  const BodyCommand pass = uvaKickTo(wm, Vec2(0.0, 0.0), 1.7);
+  ASSERT_EQ(pass.kind, BodyCommand::Kind::Kick);
+  EXPECT_LT(pass.power, 100.0);
+  EXPECT_GT(pass.power, 30.0);
+  // Not kickable: nothing.
+  EXPECT_TRUE(uvaKickTo(sceneWithBall(3.0, 0.0, 0.0, false), target, 3.0).empty());
+}
+
+}  // namespace
+}  // namespace pg::skills
