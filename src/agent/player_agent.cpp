@@ -231,9 +231,9 @@ void PlayerAgent::act(bool with_done) {
       carried ? std::max(1, KickCommitment::kMaxKicks - kick_commitment_.kicksSoFar(timing_.cycleIndex())) : 3;
   kick_commitment_.record(timing_.cycleIndex(), intent);
   CommandSet commands = commandsFor(intent, wm_, execution_);
-  // Tell the others of every kick: the goalie must not catch a teammate's (back pass).
-  if (commands.body.kind == BodyCommand::Kind::Kick && !commands.say)
-    commands.say = std::string(kKickSay);
+  // Tell the others of a kick that took place (the goalie must not catch a teammate's: back pass);
+  // a kick command the server refused is not one (its counter did not rise).
+  if (wm_.kickedLastStep() && !commands.say) commands.say = std::string(kKickSay);
   wm_.recordCommand(commands);
   datagram_.clear();
   commands.appendWire(datagram_);

@@ -100,13 +100,15 @@ void WorldModel::applyHear(const HearMessage& hear) {
       break;
     case HearSender::Teammate:
       if (!hear.partial) last_teammate_message_ = hear;
-      // A say is heard in the cycle after it was sent, with the kick it came with.
-      if (!hear.partial && hear.text == kKickSay && hear.time - 1 >= restart_cycle_)
-        last_touch_ = {TeamRelation::Ours, false, hear.unum, hear.time - 1, true};
+      // A say is heard in the cycle after it was sent, and it was sent the cycle after the kick.
+      if (!hear.partial && hear.text == kKickSay && hear.time - kKickSayDelay >= restart_cycle_ &&
+          hear.time - kKickSayDelay >= last_touch_.cycle)
+        last_touch_ = {TeamRelation::Ours, false, hear.unum, hear.time - kKickSayDelay, true};
       break;
     case HearSender::Opponent:
-      if (!hear.partial && hear.text == kKickSay && hear.time - 1 >= restart_cycle_)
-        last_touch_ = {TeamRelation::Theirs, false, 0, hear.time - 1, true};
+      if (!hear.partial && hear.text == kKickSay && hear.time - kKickSayDelay >= restart_cycle_ &&
+          hear.time - kKickSayDelay >= last_touch_.cycle)
+        last_touch_ = {TeamRelation::Theirs, false, 0, hear.time - kKickSayDelay, true};
       break;
     default: break;
   }

@@ -48,9 +48,12 @@ struct BallRace {
   bool ourBall() const;
 };
 
-// What a player says in the cycle it kicks, so that others (above all the goalie, for the back-pass
-// rule) learn of kicks they could not see.
+// What a player says in the cycle after a kick of its own took place (its sense_body's kick counter
+// rose), so that others (above all the goalie, for the back-pass rule) learn of kicks they could not
+// see. A kick command the server refused (ball not kickable, a mode without kicks) is never announced.
+// Heard at time T, it tells of a kick made in cycle T - 2 (said in T - 1, heard one cycle later).
 inline constexpr std::string_view kKickSay = "k";
+inline constexpr int kKickSayDelay = 2;
 
 // Who touched (kicked or tackled) the ball last, as far as this player can tell: its own kicks from
 // its kick counter, others' from the k/t flags of a see near the ball, or, when the ball's motion
@@ -131,6 +134,8 @@ class WorldModel {
   const BallTouch& lastBallTouch() const { return last_touch_; }
   // A goalie catch now would be a back pass: the ball was last touched by one of us (self included).
   bool ballLastTouchedByUs() const { return last_touch_.team == TeamRelation::Ours; }
+  // Whether the last sense_body showed our kick of the cycle before executed (the kick counter rose).
+  bool kickedLastStep() const { return kicked_last_step_; }
 
  private:
   void advancePlayers();
@@ -169,6 +174,7 @@ class WorldModel {
   std::optional<BodySense> last_body_;
   bool see_shows_kicker_ = false;  // the see being applied shows a player kicking or tackling
   BallTouch last_touch_;
+  bool kicked_last_step_ = false;
   int restart_cycle_ = kNeverSeen;  // cycle of the last restart (play mode other than play_on)
   // Shared by a cycle's intercept estimates; it only saves work (found by exact inputs, never stale),
   // hence mutable in the const queries.

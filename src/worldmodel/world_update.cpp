@@ -41,6 +41,7 @@ void WorldModel::applyBodySense(const BodySense& body) {
   const bool kicked = last_sent_valid_ && cmd.kind == BodyCommand::Kind::Kick && body.kick_count > before.kick;
   const bool neck_turned = last_sent_valid_ && last_sent_.turn_neck && body.turn_neck_count > before.turn_neck;
 
+  kicked_last_step_ = kicked && !first;
   if ((kicked || body.tackle_count > before.tackle) && !first)
     last_touch_ = {TeamRelation::Ours, true, self_.unum, body.time - 1, false};
   // Ball first: our kick acts on the relative position before the step.

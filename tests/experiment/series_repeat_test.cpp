@@ -8,7 +8,10 @@
 // and the profiles, the viewer's logs and the faster runner still reproduced it (ad50dc0); it was
 // written again when each team got one seed (players draw from seed + 7919 * unum), which changes the
 // random streams on purpose, and when the weights' digests began to leave out comment lines (the
-// weights file's comment changed; the rest of each file still gave the old digests).
+// weights file's comment changed; the rest of each file still gave the old digests). It was written
+// again when a player began to say "k" only for a kick that took place, the cycle after its kick
+// counter rose (before: with every kick command, refused ones too): the show records' say counters
+// changed; these games' decision logs, episodes and weights kept their digests.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <zlib.h>

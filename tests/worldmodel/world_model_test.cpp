@@ -453,7 +453,8 @@ TEST(WorldModel, RemembersWhoTouchedTheBallLast) {
   wm.applySee(see);
   EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Theirs);
 
-  // A teammate's kick say (heard the cycle after the kick) is believed over sights near the ball.
+  // A teammate's kick say (said the cycle after its kick took place, heard one cycle later) is
+  // believed over sights near the ball, unless a sight is newer than the kick it tells of.
   HearMessage said;
   said.time = 7;
   said.sender = HearSender::Teammate;
@@ -463,7 +464,7 @@ TEST(WorldModel, RemembersWhoTouchedTheBallLast) {
   EXPECT_TRUE(wm.ballLastTouchedByUs());
   EXPECT_TRUE(wm.lastBallTouch().heard);
   EXPECT_EQ(wm.lastBallTouch().unum, 5);
-  EXPECT_EQ(wm.lastBallTouch().cycle, 6);
+  EXPECT_EQ(wm.lastBallTouch().cycle, 5);
   b.time = 7;
   wm.applyBodySense(b);
   see.time = 7;
@@ -494,6 +495,61 @@ TEST(WorldModel, RemembersWhoTouchedTheBallLast) {
   said.sender = HearSender::Teammate;
   wm.applyHear(said);
   EXPECT_EQ(wm.lastBallTouch().team, TeamRelation::Unknown);
+}
+
+// The kick say tells of kicks that took place: a kick command the server refused (its counter did
+// not rise: the ball out of reach, or a mode without kicks) is not one, and nobody is told of it.
+TEST(WorldModel, OnlyAKickThatTookPlaceIsAnnounced) {
+  WorldModel wm("Alpha");
+  wm.applyInit({false, Side::Left, 7, PlayMode::PlayOn});
+  BodySense b;
+  b.time = 1;
+  wm.applyBodySense(b);
+  EXPECT_FALSE(wm.kickedLastStep());
+  // A kick sent, the counter unchanged at the next sense_body: refused.
+  CommandSet sent;
+  sent.body = BodyCommand::kick(100, 0);
+  wm.recordCommand(sent);
+  b.time = 2;
+  wm.applyBodySense(b);
+  EXPECT_FALSE(wm.kickedLastStep());
+  EXPECT_FALSE(wm.ballLastTouchedByUs());
+  // Sent again, and this time the counter rose: announced in this cycle, about cycle 2.
+  wm.recordCommand(sent);
+  b.time = 3;
+  b.kick_count = 1;
+  wm.applyBodySense(b);
+  EXPECT_TRUE(wm.kickedLastStep());
+  EXPECT_EQ(wm.lastBallTouch().cycle, 2);
+  // No kick in the cycle after: nothing more to announce.
+  wm.recordCommand(CommandSet{});
+  b.time = 4;
+  wm.applyBodySense(b);
+  EXPECT_FALSE(wm.kickedLastStep());
+  // A counter that rose without a kick of ours sent (another command counted) is not ours either.
+  CommandSet dash;
+  dash.body = BodyCommand::dash(50, 0);
+  wm.recordCommand(dash);
+  b.time = 5;
+  b.kick_count = 2;
+  wm.applyBodySense(b);
+  EXPECT_FALSE(wm.kickedLastStep());
+
+  // The goalkeeper hearing that say at time T takes the kick as made at T - 2, by a teammate.
+  WorldModel keeper("Alpha");
+  keeper.applyInit({false, Side::Left, 1, PlayMode::PlayOn});
+  keeper.setGoalie(true);
+  BodySense kb;
+  kb.time = 10;
+  keeper.applyBodySense(kb);
+  HearMessage said;
+  said.time = 10;
+  said.sender = HearSender::Teammate;
+  said.unum = 7;
+  said.text = std::string(kKickSay);
+  keeper.applyHear(said);
+  EXPECT_TRUE(keeper.ballLastTouchedByUs());
+  EXPECT_EQ(keeper.lastBallTouch().cycle, 10 - kKickSayDelay);
 }
 
 }  // namespace
