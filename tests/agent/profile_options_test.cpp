@@ -51,6 +51,34 @@ TEST(Profiles, Uva2003SetsUvasValues) {
   EXPECT_EQ(o.base.ghost_removal, GhostRemoval::ConeEdge);
 }
 
+// uva2003 is uva2003-demeer5 (UvA's own team) plus the learning midfielders: every setting but
+// pass-learners is the same, the formation a choice of UvA's two (uva-433, uva-442).
+TEST(Profiles, Uva2003IsUvasOwnTeamPlusTheLearners) {
+  const PlayerOptions own = ok(parseWith({"--profile", "uva2003-demeer5"}));
+  EXPECT_TRUE(own.base.demeer5);
+  EXPECT_FALSE(own.base.learners_pass);
+  EXPECT_TRUE(own.base.uva_strategic_position && own.base.uva_kick && own.base.uva_look && own.base.uva_stamina);
+  EXPECT_NE(own.formations.find("formations-uva2003-433.conf"), std::string::npos) << own.formations;
+  const PlayerOptions paper = ok(parseWith({"--profile", "uva2003"}));
+  EXPECT_TRUE(paper.base.learners_pass);
+  EXPECT_EQ(paper.base.demeer5, own.base.demeer5);
+  EXPECT_EQ(paper.base.uva_strategic_position, own.base.uva_strategic_position);
+  EXPECT_EQ(paper.base.uva_kick, own.base.uva_kick);
+  EXPECT_EQ(paper.base.uva_look, own.base.uva_look);
+  EXPECT_EQ(paper.base.uva_stamina, own.base.uva_stamina);
+  EXPECT_DOUBLE_EQ(paper.base.known_player_confidence, own.base.known_player_confidence);
+  EXPECT_EQ(paper.base.goalie_catches_teammates_ball, own.base.goalie_catches_teammates_ball);
+  EXPECT_DOUBLE_EQ(paper.base.possession_shift, own.base.possession_shift);
+  EXPECT_EQ(paper.base.ghost_removal, own.base.ghost_removal);
+  // The formation names and a bad choice.
+  EXPECT_NE(ok(parseWith({"--profile", "uva2003", "--formations", "uva-433"})).formations.find("formations-uva2003-433.conf"),
+            std::string::npos);
+  EXPECT_NE(ok(parseWith({"--profile", "uva2003", "--formations", "uva-442"})).formations.find("formations-uva2003.conf"),
+            std::string::npos);
+  EXPECT_NE(errorOf(parseWith({"--profile", "uva2003", "--strategy", "fcportugal"})).find("strategy must be demeer5 or passgrad"),
+            std::string::npos);
+}
+
 TEST(Profiles, PassgradIsTheProgramsDefaultBaseTeam) {
   const PlayerOptions passgrad = ok(parseWith({"--profile", "passgrad"}));
   const PlayerOptions none = ok(parseWith({}));

@@ -28,21 +28,21 @@ std::vector<AblationVariant> realVariants() {
                           readTextFile(kProfiles / "passgrad.conf"));
 }
 
-TEST(AblationVariants, OneFlipPerSettingGroupPlusTheTwoProfilesAndTheBaseline) {
+TEST(AblationVariants, OneFlipPerSettingGroupPlusTheTwoProfilesUvasOtherFormationAndTheBaseline) {
   const auto variants = realVariants();
-  ASSERT_EQ(variants.size(), 10u);
+  ASSERT_EQ(variants.size(), 12u);
   EXPECT_EQ(variants.front().id, "1-uva2003");
   EXPECT_EQ(variants[1].id, "2-passgrad");
-  EXPECT_EQ(variants[9].id, "10-uva2003-running_mean");
-  EXPECT_EQ(variants[9].reward_baseline, "running_mean");
-  EXPECT_EQ(variants[9].same_n0_as, std::optional<std::string>("1-uva2003"));
-  EXPECT_EQ(variants[9].profile_text, variants[0].profile_text);
+  EXPECT_EQ(variants[11].id, "12-uva2003-running_mean");
+  EXPECT_EQ(variants[11].reward_baseline, "running_mean");
+  EXPECT_EQ(variants[11].same_n0_as, std::optional<std::string>("1-uva2003"));
+  EXPECT_EQ(variants[11].profile_text, variants[0].profile_text);
   EXPECT_EQ(variants[1].profile_text, readTextFile(kProfiles / "passgrad.conf"));
 
   const auto base = settingsMap(variants[0].profile_text);
   const auto other = settingsMap(variants[1].profile_text);
   std::set<std::string> ids;
-  for (std::size_t k = 2; k <= 8; ++k) {
+  for (std::size_t k = 2; k <= 9; ++k) {
     const AblationVariant& v = variants[k];
     ids.insert(v.id);
     const auto flipped = settingsMap(v.profile_text);
@@ -60,7 +60,15 @@ TEST(AblationVariants, OneFlipPerSettingGroupPlusTheTwoProfilesAndTheBaseline) {
       }
     }
   }
-  EXPECT_EQ(ids.size(), 7u);
+  EXPECT_EQ(ids.size(), 8u);
+  // UvA's other formation: only `formations` changes, uva-442 <-> uva-433.
+  const AblationVariant& swapped = variants[10];
+  const auto swapped_settings = settingsMap(swapped.profile_text);
+  const std::string other_formation = base.at("formations") == "uva-433" ? "uva-442" : "uva-433";
+  EXPECT_EQ(swapped.id, "11-formation-" + other_formation);
+  EXPECT_EQ(swapped_settings.at("formations"), other_formation);
+  for (const auto& [key, value] : swapped_settings)
+    if (key != "formations") EXPECT_EQ(value, base.at(key)) << key;
   // Both profiles pass to the goalkeeper, so that group is tested with field players only.
   EXPECT_EQ(settingsMap(variants[3].profile_text).at("pass-candidates"), "field_players");
 }
@@ -100,10 +108,10 @@ TEST(Ablation, RunsEveryVariantResumesAndWritesItsTable) {
     EXPECT_EQ(fs::exists(evaluationFolder(folder, 0) / "eval.csv"), !v.same_n0_as.has_value()) << v.id;
     EXPECT_TRUE(fs::exists(evaluationFolder(folder, 1) / "eval.csv")) << v.id;
   }
-  EXPECT_NE(readTextFile(variantFolder(config.out, "10-uva2003-running_mean") / "learn_settings.txt")
+  EXPECT_NE(readTextFile(variantFolder(config.out, "12-uva2003-running_mean") / "learn_settings.txt")
                 .find("reward_baseline running_mean"),
             std::string::npos);
-  EXPECT_NE(log.str().find("ablation: variant 10 of 10"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("ablation: variant 12 of 12"), std::string::npos) << log.str();
   // Every row has its N = 0 and N = 1 results (2 games each).
   const std::string csv = readTextFile(config.out / "ablation.csv");
   std::istringstream rows(csv);
@@ -114,7 +122,7 @@ TEST(Ablation, RunsEveryVariantResumesAndWritesItsTable) {
     ++count;
     EXPECT_NE(line.find("\",2,"), std::string::npos) << line;  // n0_games = 2
   }
-  EXPECT_EQ(count, 10);
+  EXPECT_EQ(count, 12);
   // Run again: nothing left to play.
   std::ostringstream again;
   runAblation(config, ports, again);

@@ -64,6 +64,8 @@ const std::vector<SettingGroup>& profileSettingGroups() {
       {"possession_shift", {"possession-shift", "max-x-to-ball-when-ours"}, {}},
       {"pass_kick", {"pass-end-speed", "lead-passes"}, {}},
       {"ghost_removal", {"ghost-removal"}, {}},
+      // UvA's own decision rules, strategic positions, kick, look and stamina (uva2003-demeer5.conf).
+      {"base_rules", {"strategy", "strategic-position", "kick-skill", "look", "stamina"}, {}},
   };
   return groups;
 }
@@ -98,6 +100,14 @@ std::vector<AblationVariant> ablationVariants(const std::string& base_name, cons
     for (const auto& [key, value] : values) change += (change.empty() ? "" : ", ") + key + " = " + value;
     add("flip-" + group.name, base_name + " with " + change + " (" + source + ")",
         withSettings(base_text, values, group.name + " set to " + source));
+  }
+  // UvA's two formations with four learners: FT_433_OFFENSIVE (learners 6-9, 9 a striker) against
+  // FT_DEFENSIVE (4-4-2), whichever the profile does not play.
+  const std::string formation = valueIn(base, "formations");
+  if (formation == "uva-433" || formation == "uva-442") {
+    const std::string swapped = formation == "uva-433" ? "uva-442" : "uva-433";
+    add("formation-" + swapped, base_name + " with formations = " + swapped + " (UvA's other formation)",
+        withSettings(base_text, {{"formations", swapped}}, "formation set to UvA's other one"));
   }
   add(base_name + "-running_mean", base_name + " with reward_baseline = running_mean", base_text, "running_mean",
       variants.front().id);

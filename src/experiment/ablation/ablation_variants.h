@@ -1,6 +1,7 @@
 #pragma once
 // The variants of an ablation of a base-team profile: the profile itself, the profile with one of its
-// setting groups set to the other profile's values, the other profile whole, and the profile with the
+// setting groups set to the other profile's values, the other profile whole, the profile in UvA's
+// other formation (uva-433 <-> uva-442, when it plays one of them), and the profile with the
 // learners' running-mean reward baseline. Profiles are player conf files (name = value), handled here
 // as text: a variant is the profile's text with some values replaced, so its comments stay readable.
 #include <filesystem>
