@@ -217,7 +217,8 @@ void PlayerAgent::trackPlayMode() {
 void PlayerAgent::act(bool with_done) {
   timing_.acted();
   const Situation s =
-      situationFrom(wm_, cycles_in_mode_, options_.base.known_player_confidence, options_.base.demeer5);
+      situationFrom(wm_, cycles_in_mode_, options_.base.known_player_confidence, options_.base.demeer5,
+                    options_.base.ball_known_confidence);
   if (learner_) observePossession(s);
   DecisionContext context{formations_, *passes_, rng_, decision_settings_};
   auto carried = kick_commitment_.carriedOver(timing_.cycleIndex(), s.ball_kickable);

@@ -51,6 +51,8 @@ po::options_description describe(PlayerOptions& o) {
       ("version", po::value(&o.version), "protocol version")
       ("reward-baseline", po::value<std::string>(), "REINFORCE baseline: none or running_mean")
       ("profile", po::value(&o.profile), "base-team profile: a name in conf/profiles, a file, or none")
+      ("ball-known-confidence", po::value(&o.base.ball_known_confidence),
+       "the ball's position is acted on from this confidence on (0..1), else it is searched")
       ("known-player-confidence", po::value(&o.base.known_player_confidence),
        "players count as known from this confidence on (0..1; 0: any remembered player)")
       ("pass-candidates", po::value<std::string>(), "pass receivers: teammates (goalie included) or field_players")
@@ -140,6 +142,8 @@ std::optional<std::string> applyBaseTeamChoices(const po::variables_map& vm, Bas
       *flags[i] = *v == values.first;
     }
   }
+  if (!(base.ball_known_confidence > 0.0 && base.ball_known_confidence <= 1.0))
+    return "ball-known-confidence must be in (0, 1]";
   if (!(base.known_player_confidence >= 0.0 && base.known_player_confidence <= 1.0))
     return "known-player-confidence must be in [0, 1]";
   if (!(base.possession_shift >= 0.0 && base.possession_shift <= 20.0)) return "possession-shift must be in [0, 20] m";
@@ -178,7 +182,7 @@ const std::vector<std::string>& profileSettingNames() {
   static const std::vector<std::string> names = {
       "known-player-confidence", "pass-candidates", "goalie-catches-teammates-ball", "formations",
       "possession-shift", "max-x-to-ball-when-ours", "pass-end-speed", "lead-passes", "ghost-removal",
-      "strategy", "strategic-position", "kick-skill", "look", "stamina", "pass-learners"};
+      "strategy", "strategic-position", "kick-skill", "look", "stamina", "pass-learners", "ball-known-confidence"};
   return names;
 }
 

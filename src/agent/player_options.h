@@ -31,6 +31,7 @@ struct BaseTeamSettings {
   bool uva_look = false;                // look = uva or passgrad
   bool uva_stamina = false;             // stamina = uva (no reserves) or passgrad
   bool learners_pass = true;            // pass-learners = formation or none
+  double ball_known_confidence = 0.85;  // the ball's position is acted on from this confidence on
 };
 
 // The formations file of a named formation (uva-433, uva-442, passgrad), else `value` itself.

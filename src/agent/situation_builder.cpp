@@ -24,7 +24,8 @@ learning::SeenPlayer seen(const KnownPlayer& k) {
 
 }  // namespace
 
-Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_player_confidence, bool uva_races) {
+Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_player_confidence, bool uva_races,
+                        double ball_known_confidence) {
   Situation s;
   s.cycle = wm.cycle();
   s.mode = wm.playMode();
@@ -36,7 +37,7 @@ Situation situationFrom(const WorldModel& wm, int cycles_in_mode, double known_p
   s.self_pos = self.pos;
   s.stamina = self.stamina;
   s.recovery = self.recovery;
-  s.ball_known = wm.ballConfidence() >= kBallKnownConfidence;
+  s.ball_known = wm.ballConfidence() >= ball_known_confidence;
   s.ball_pos = wm.ball().pos;
   s.ball_vel = wm.ball().vel;
   if (s.mode == PlayMode::KickOffLeft || s.mode == PlayMode::KickOffRight) {

@@ -67,6 +67,9 @@ TEST(Profiles, Uva2003IsUvasOwnTeamPlusTheLearners) {
   EXPECT_EQ(paper.base.uva_look, own.base.uva_look);
   EXPECT_EQ(paper.base.uva_stamina, own.base.uva_stamina);
   EXPECT_DOUBLE_EQ(paper.base.known_player_confidence, own.base.known_player_confidence);
+  EXPECT_DOUBLE_EQ(own.base.ball_known_confidence, 0.90);  // UvA's ball_conf_thr
+  EXPECT_DOUBLE_EQ(paper.base.ball_known_confidence, own.base.ball_known_confidence);
+  EXPECT_DOUBLE_EQ(ok(parseWith({"--profile", "passgrad"})).base.ball_known_confidence, 0.85);
   EXPECT_EQ(paper.base.goalie_catches_teammates_ball, own.base.goalie_catches_teammates_ball);
   EXPECT_DOUBLE_EQ(paper.base.possession_shift, own.base.possession_shift);
   EXPECT_EQ(paper.base.ghost_removal, own.base.ghost_removal);
