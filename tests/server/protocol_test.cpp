@@ -113,7 +113,7 @@ TEST(Protocol, BadInitsGetTheRealServersErrors) {
   UdpClient bad;
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"(init Alpha (version 99))", "(error no_more_player_or_goalie_or_illegal_client_version)"},
-      {"(init Alpha (version 17))", "(error no_more_player_or_goalie_or_illegal_client_version)"},
+      {"(init Alpha (version 6.9))", "(error no_more_player_or_goalie_or_illegal_client_version)"},  // below 7 (issue 22)
       {"(init !bad (version 19))", "(error illegal_teamname)"},
       {"(init ThisTeamNameIsTooLong (version 19))", "(error illegal_teamname_or_too_long_teamname)"},
       {"(hello)", "(error unknown_command)"},

@@ -93,8 +93,8 @@ CoachInit parseCoachInit(std::string_view text) {
       return failed("(error illegal_client_version)");
     if (r.version < 5.0) return failed("(error illegal_client_version)");
   }
-  // Our messages follow the v18/v19 grammar only (rcssserver has serializers down to v5).
-  if (r.version < 18.0 || r.version >= 20.0) return failed("(error illegal_client_version)");
+  // rcssserver has serializers from v5 (its default) to v19; ours start at 7 (coach_visual.h).
+  if (r.version < 7.0 || r.version >= 20.0) return failed("(error illegal_client_version)");
   return r;
 }
 
@@ -143,7 +143,7 @@ void ServerApp::initOnlineCoach(const UdpEndpoint& from, std::string_view text) 
   buffer_.clear();
   buffer_.put("(init ").put(sideChar(s)).put(" ok)");
   slot->socket->queue(buffer_.view(), slot->peer);
-  sendParameters(*slot, static_cast<int>(slot->version));
+  sendParameters(*slot, slot->version);
   for (const PlayerState& p : sim_.state().players) {
     if (!p.enabled || p.type == 0) continue;
     buffer_.clear();
@@ -219,13 +219,14 @@ void ServerApp::onlineCoachSay(OnlineCoach& coach, std::string_view text) {
 }
 
 void ServerApp::sendOnlineCoachVisuals() {
-  bool built = false;
+  double built_for = 0.0;  // the version family the buffer holds (0: none yet)
   for (auto& c : olcoaches_) {
     if (!c || !c->eye) continue;
-    if (!built) {
+    const double family = c->version >= 13.0 ? 13.0 : c->version >= 8.0 ? 8.0 : 7.0;
+    if (built_for != family) {
       buffer_.clear();
-      buildSeeGlobal(sim_.state(), sim_.serverParam(), buffer_);
-      built = true;
+      buildSeeGlobal(sim_.state(), sim_.serverParam(), buffer_, family);
+      built_for = family;
     }
     c->socket->queue(buffer_.view(), c->peer);
   }

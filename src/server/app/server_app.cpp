@@ -9,6 +9,7 @@
 #include "common/params/param_io.h"
 #include "server/sensors/body_sensor.h"
 #include "server/sensors/coach_visual.h"
+#include "server/sensors/player_serializer.h"
 
 namespace pg::server {
 namespace {
@@ -146,8 +147,16 @@ void ServerApp::beginThink() {
     trainer_->waited = trainer_->eye;
     if (trainer_->waited) trainer_->socket->queue("(think)", trainer_->peer);
   }
-  // rcssserver also waits for each online coach whose eye is on.
+  // rcssserver also waits for each online coach whose eye is on. A coach whose process has gone
+  // without a bye (its port unreachable, as the UvA coach at time_over) is let go: rcssserver waits
+  // for it every cycle, and crashes forwarding the players' says to it.
   for (auto& c : olcoaches_) {
+    if (c && c->socket->peerRefused()) {
+      err_ << "soccer_server: the online coach (" << sideChar(c->side) << ") is gone (port unreachable)\n";
+      poller_.remove(c->socket.get());
+      c->socket->close();
+      c.reset();
+    }
     if (!c) continue;
     c->done = false;
     c->waited = c->eye;
@@ -162,7 +171,7 @@ bool ServerApp::allDone() const {
     if (c && c->waited && !c->done && sim_.state().players[i].enabled) return false;
   }
   for (const auto& c : olcoaches_)
-    if (c && c->waited && !c->done) return false;
+    if (c && c->waited && !c->done && !c->socket->peerRefused()) return false;
   return !(trainer_ && trainer_->waited && !trainer_->done);
 }
 
@@ -212,6 +221,8 @@ void ServerApp::step() {
     return;
   }
   t0 = Clock::now();
+  // The visual tick between the think phase's end and the step (clients without synch see).
+  sendVisualTicks(VisualTicks::kBeforeStep);
   sim_.step();
   if (rcg_) rcg_->recordStep(sim_.state());
   const GameState& g = sim_.state().game;
@@ -252,6 +263,10 @@ void ServerApp::sendSensors() {
     }
   }
   aural_.deliver(world, sensor_rng_, [this](PlayerId id, std::string_view text) { sendToPlayer(id.index(), text); });
+  if (window_phase_ >= 0) {
+    sendVisualTicks(VisualTicks::afterStep(window_phase_));
+    window_phase_ = (window_phase_ + 1) % 3;
+  }
   const bool synch = sp.synch_mode;
   for (std::size_t i = 0; i < clients_.size(); ++i) {
     Client* c = clients_[i].get();
@@ -275,10 +290,29 @@ void ServerApp::sendSensors() {
   thinks_sent_ = synch;
   if (trainer_ && trainer_->eye) {
     buffer_.clear();
-    buildSeeGlobal(world, sp, buffer_);
+    buildSeeGlobal(world, sp, buffer_, trainer_->version);
     trainer_->socket->queue(buffer_.view(), trainer_->peer);
   }
   sendOnlineCoachVisuals();
+}
+
+// rcssserver's visual ticks for clients without synch see (player_serializer.h, VisualTicks): a see
+// on every visual_send_interval-th tick since the client connected or last saw.
+void ServerApp::sendVisualTicks(int ticks) {
+  if (window_phase_ < 0) return;
+  const WorldState& world = sim_.state();
+  for (int tick = 0; tick < ticks; ++tick) {
+    for (std::size_t i = 0; i < clients_.size(); ++i) {
+      Client* c = clients_[i].get();
+      const PlayerState& p = world.players[i];
+      if (!c || !p.enabled || !p.connected || p.synch_see) continue;
+      if (++c->visual_ticks < visualSendInterval(p.view_width, p.view_high)) continue;
+      c->visual_ticks = 0;
+      buffer_.clear();
+      visual_.build(world, p.id, sensor_rng_, buffer_);
+      c->socket->queue(buffer_.view(), c->peer);
+    }
+  }
 }
 
 void ServerApp::flushEvents() {
@@ -312,6 +346,7 @@ void ServerApp::flushEvents() {
     if (rcl_) rcl_->typeChange(g, change.player, change.type);
   }
   if (!ev.says.empty()) {
+    aural_.deliverAtOnce(sim_.state(), ev.says, [this](PlayerId id, std::string_view text) { sendToPlayer(id.index(), text); });
     aural_.queue(ev.says);
     sendSaysToCoaches(ev.says);
   }

@@ -77,6 +77,7 @@ class ServerApp final : public CycleLoop {
     bool done = false;
     bool waited = false;                // sent (think) this cycle
     int see_count = 0;                  // synch-see counter (spec 2.2), not reset by change_view
+    int visual_ticks = 0;               // without synch see: visual ticks since the last see
     std::vector<std::string> pending;   // synch mode: datagrams kept until the step, in arrival order
     std::string init_text;              // the (init ...) that seated this player
   };
@@ -111,7 +112,8 @@ class ServerApp final : public CycleLoop {
   void executeTrainer(std::string_view text);
   void executePending();
   void sendWelcome(Client& client, PlayerId id, bool reconnect, PlayMode mode);
-  void sendParameters(Client& client, int version);
+  void sendParameters(Client& client, double version);
+  void sendVisualTicks(int ticks);
   void dropClient(int index);
 
   void flushEvents();
@@ -151,6 +153,7 @@ class ServerApp final : public CycleLoop {
   std::atomic<bool> stop_requested_{false};
   int consecutive_missed_ = 0;
   Clock::time_point signals_polled_{};  // last deliverSignals() that ran the io_context
+  int window_phase_ = -1;     // place of the current think phase in rcssserver's 300 ms window (-1: no player yet)
   bool thinks_sent_ = false;  // sendSensors() already sent this cycle's (think)s
   std::string final_rcg_, final_rcl_;
   MessageBuffer buffer_;

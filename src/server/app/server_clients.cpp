@@ -7,6 +7,7 @@
 #include "common/sexp/sexp_reader.h"
 #include "server/app/server_app.h"
 #include "server/sensors/body_sensor.h"
+#include "server/sensors/player_serializer.h"
 
 namespace pg::server {
 namespace {
@@ -89,6 +90,7 @@ void ServerApp::onInitPort(const UdpEndpoint& from, std::string_view bytes) {
   client->peer = from;
   client->init_text = std::string(text);
   client->socket->connectTo(from);
+  if (window_phase_ < 0) window_phase_ = 0;  // the visual tick window starts with the first player
   poller_.add(client->socket, [this, index](const UdpEndpoint&, std::string_view b) { onPlayerDatagram(index, b); });
   clients_[static_cast<std::size_t>(index)] = std::move(client);
   client_of_peer_[from] = index;
@@ -103,7 +105,7 @@ void ServerApp::sendWelcome(Client& client, PlayerId id, bool reconnect, PlayMod
   if (reconnect) buffer_.put("(reconnect ").put(sideChar(id.side)).put(' ').put(toString(mode)).put(')');
   else buffer_.put("(init ").put(sideChar(id.side)).spaceInt(id.unum).put(' ').put(toString(mode)).put(')');
   client.socket->queue(buffer_.view(), client.peer);
-  sendParameters(client, static_cast<int>(me.version));
+  sendParameters(client, me.version);
   for (const PlayerState& other : sim_.state().players) {
     if (!other.enabled || other.id == id || other.type == 0) continue;
     buffer_.clear();
@@ -112,13 +114,23 @@ void ServerApp::sendWelcome(Client& client, PlayerId id, bool reconnect, PlayMod
     buffer_.put(')');
     client.socket->queue(buffer_.view(), client.peer);
   }
-  if (me.version >= 18.0) client.socket->queue("(ok synch_see)", client.peer);
+  if (PlayerSerializer::forVersion(me.version).synchSeeAtInit()) client.socket->queue("(ok synch_see)", client.peer);
 }
 
-void ServerApp::sendParameters(Client& client, int version) {
-  client.socket->queue(serializeServerParam(sim_.serverParam(), version), client.peer);
-  client.socket->queue(serializePlayerParam(sim_.playerParam(), version), client.peer);
-  for (const PlayerType& t : sim_.playerTypes()) client.socket->queue(serializePlayerType(t, version), client.peer);
+void ServerApp::sendParameters(Client& client, double version) {
+  const int v = static_cast<int>(version);
+  if (v >= 8) {
+    // From version 8 on every client gets the named form, entries by the version they came in.
+    client.socket->queue(serializeServerParam(sim_.serverParam(), v), client.peer);
+    client.socket->queue(serializePlayerParam(sim_.playerParam(), v), client.peer);
+    for (const PlayerType& t : sim_.playerTypes()) client.socket->queue(serializePlayerType(t, v), client.peer);
+    return;
+  }
+  // Version 7: values only (the same for players and coaches).
+  const PlayerSerializer& s = PlayerSerializer::forVersion(version);
+  client.socket->queue(s.serverParam(sim_.serverParam(), v), client.peer);
+  client.socket->queue(s.playerParam(sim_.playerParam(), v), client.peer);
+  for (const PlayerType& t : sim_.playerTypes()) client.socket->queue(s.playerType(t, v), client.peer);
 }
 
 void ServerApp::dropClient(int index) {
@@ -147,7 +159,8 @@ void ServerApp::executePlayer(int index, std::string_view bytes) {
   const bool terminated = bytes.find('\0') != std::string_view::npos;
   const std::string_view text = withoutTerminator(bytes);
   const PlayerId id = PlayerId::fromIndex(index);
-  if (!terminated) sendToPlayer(index, "(warning message_not_null_terminated)");
+  if (!terminated && PlayerSerializer::forVersion(sim_.state().player(id).version).warnsUnterminated())
+    sendToPlayer(index, "(warning message_not_null_terminated)");
   if (rcl_) rcl_->received(sim_.state().game, playerLabel(id), text);
   const CommandResult r = sim_.executePlayerCommands(id, text);
   for (const std::string& reply : r.replies) sendToPlayer(index, reply);
@@ -209,7 +222,7 @@ void ServerApp::onTrainerPort(const UdpEndpoint& from, std::string_view bytes) {
   trainer_ = std::move(t);
   if (rcl_) rcl_->received(sim_.state().game, "Coach", text);
   trainer_->socket->queue("(init ok)", trainer_->peer);
-  sendParameters(*trainer_, static_cast<int>(trainer_->version));
+  sendParameters(*trainer_, trainer_->version);
 }
 
 // Executed and answered on arrival in both modes, as rcssserver does (its synch loop parses every

@@ -316,14 +316,29 @@ void CommandExecutor::tackle(double angle, bool foul) {
   const PlayMode pm = sim_.state_.game.play_mode;
   if (sim_.isDeadBallMode() && pm != PlayMode::CatchFaultLeft && pm != PlayMode::CatchFaultRight) return;
   if (foul) p.tackle_cycles = 0;
-  const double a = std::clamp(angle, sp().minmoment, sp().maxmoment);
-  double eff = (sp().max_back_tackle_power + (sp().max_tackle_power - sp().max_back_tackle_power) * (1.0 - std::fabs(a) / 180.0)) *
-               sp().tackle_power_rate;
-  eff *= 1.0 - 0.5 * (std::fabs(directionOf(rel).radians()) / std::numbers::pi);
-  Vec2 accel = polar(eff, AngleDeg(a + p.body_committed));
+  double power_rate = 1.0;
+  Vec2 accel;
+  if (p.version >= 12.0) {
+    // The v12 model: the argument is a direction relative to the body.
+    const double a = std::clamp(angle, sp().minmoment, sp().maxmoment);
+    double eff = (sp().max_back_tackle_power + (sp().max_tackle_power - sp().max_back_tackle_power) * (1.0 - std::fabs(a) / 180.0)) *
+                 sp().tackle_power_rate;
+    eff *= 1.0 - 0.5 * (std::fabs(directionOf(rel).radians()) / std::numbers::pi);
+    accel = polar(eff, AngleDeg(a + p.body_committed));
+  } else {
+    // Older clients (rcssserver keeps their model): the argument is a power, the ball goes along the
+    // body (backwards for a negative power), and the noise scales with the power used.
+    const double power = std::clamp(angle, -sp().max_back_tackle_power, sp().max_tackle_power);
+    if (power >= 0.0) power_rate = power / sp().max_tackle_power;
+    else if (std::fabs(power) < 1.0e-10) power_rate = 0.0;
+    else if (std::fabs(sp().max_back_tackle_power) > 1.0e-10) power_rate = -power / sp().max_back_tackle_power;
+    double eff = power * sp().tackle_power_rate;
+    eff *= 1.0 - 0.5 * (std::fabs(directionOf(rel).radians()) / std::numbers::pi);
+    accel = polar(eff, AngleDeg(p.body_committed));
+  }
   const double pos_rate = 0.5 + 0.5 * (1.0 - fail);
   const double speed_rate = 0.5 + 0.5 * (ball.vel.norm() / (sp().ball_speed_max * sp().ball_decay));
-  const double max_rand = type().kick_rand * sp().tackle_rand_factor * (pos_rate + speed_rate);
+  const double max_rand = type().kick_rand * sp().tackle_rand_factor * power_rate * (pos_rate + speed_rate);
   accel += polar(sim_.uniform(0.0, max_rand), AngleDeg::fromRadians(sim_.uniform(-std::numbers::pi, std::numbers::pi)));
   sim_.clearBallCatcher();
   ball.accel += accel;

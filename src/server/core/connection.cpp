@@ -8,8 +8,9 @@
 namespace pg::server {
 namespace {
 
-// Protocol versions whose message formats server-io produces (the project accepts 18 and 19).
-constexpr double kMinVersion = 18.0;
+// Protocol versions whose dialects the sensors speak (rcssserver 19 hosts the same range; see
+// server/sensors/player_serializer.h).
+constexpr double kMinVersion = 7.0;
 constexpr double kMaxVersionExclusive = 20.0;
 constexpr std::size_t kMaxTeamName = 15;
 

@@ -65,6 +65,7 @@ int DatagramPoller::drain(Entry& entry) {
     msgs[i].msg_hdr.msg_namelen = sizeof from[i];
   }
   const int n = ::recvmmsg(fd, msgs, kBatch, MSG_DONTWAIT, nullptr);
+  if (n < 0 && errno == ECONNREFUSED) entry.socket->notePeerRefused();
   if (n <= 0) return 0;
   for (int i = 0; i < n && !entry.removed; ++i) {
     const UdpEndpoint sender(boost::asio::ip::address_v4(ntohl(from[i].sin_addr.s_addr)), ntohs(from[i].sin_port));

@@ -94,6 +94,7 @@ void UdpSocket::flush() {
       // error belongs to an old datagram, so this batch is tried once more.
       if (n < 0 && errno == ECONNREFUSED && !retried) {
         retried = true;
+        if (connected_to_) peer_refused_ = true;
         continue;
       }
       break;  // the client is gone or the buffer is full: UDP drops, as the real server would

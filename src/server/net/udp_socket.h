@@ -44,11 +44,16 @@ class UdpSocket {
   void flush();
   void close();
   bool isOpen() const { return fd_ >= 0; }
+  // The kernel reported "port unreachable" for the connected peer (ICMP, on a send or a receive):
+  // nothing listens there any more, the client process has closed its socket.
+  bool peerRefused() const { return peer_refused_; }
+  void notePeerRefused() { peer_refused_ = true; }
 
  private:
   UdpSocket() = default;
 
   int fd_ = -1;
+  bool peer_refused_ = false;
   std::string queued_;                  // the queued datagrams back to back, each with its NUL
   std::vector<std::size_t> queued_ends_;
   UdpEndpoint queued_to_;

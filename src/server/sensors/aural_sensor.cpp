@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/geom/angle.h"
+#include "server/sensors/player_serializer.h"
 
 namespace pg::server {
 
@@ -28,6 +29,31 @@ bool AuralSensor::audible(const PlayerState& listener, const SayMessage& say) co
   return (listener.pos - say.position).norm() <= sp_.audio_cut_dist;
 }
 
+void AuralSensor::deliverAtOnce(const WorldState& world, const std::vector<SayMessage>& says, const Deliver& send) {
+  const int time = world.game.time;
+  for (const PlayerState& listener : world.players) {
+    if (!listener.enabled || !listener.connected || PlayerSerializer::forVersion(listener.version).family() != 7) continue;
+    const PlayerSerializer& dialect = PlayerSerializer::forVersion(listener.version);
+    auto& capacity = capacity_[static_cast<std::size_t>(listener.id.index())];
+    for (const SayMessage& say : says) {
+      text_.clear();
+      if (say.speaker == listener.id) {
+        dialect.selfHear(time, say.text, text_);
+        send(listener.id, text_.view());
+        continue;
+      }
+      const int group = say.speaker.side == listener.id.side ? 0 : 1;
+      int& left = capacity[static_cast<std::size_t>(group)];
+      if (left < sp_.hear_decay || !audible(listener, say)) continue;
+      left -= sp_.hear_decay;
+      const Vec2 rel = say.position - listener.pos;
+      const double dir = normalizeDeg(std::atan2(rel.y(), rel.x()) * kDegPerRad - listener.body_committed);
+      dialect.playerHear(time, static_cast<int>(std::rint(dir)), group == 0, say.speaker.unum, say.text, text_);
+      send(listener.id, text_.view());
+    }
+  }
+}
+
 void AuralSensor::deliver(const WorldState& world, std::mt19937_64& rng, const Deliver& send) {
   refill();
   if (queued_.empty()) return;
@@ -35,11 +61,13 @@ void AuralSensor::deliver(const WorldState& world, std::mt19937_64& rng, const D
   std::vector<const SayMessage*> candidates;
   for (const PlayerState& listener : world.players) {
     if (!listener.enabled || !listener.connected) continue;
+    if (PlayerSerializer::forVersion(listener.version).family() == 7) continue;  // heard at once
     auto& capacity = capacity_[static_cast<std::size_t>(listener.id.index())];
+    const PlayerSerializer& dialect = PlayerSerializer::forVersion(listener.version);
     for (const SayMessage& say : queued_) {
       if (say.speaker == listener.id) {
         text_.clear();
-        text_.put("(hear ").putInt(time).put(" self \"").put(say.text).put("\")");
+        dialect.selfHear(time, say.text, text_);
         send(listener.id, text_.view());
       }
     }
@@ -66,10 +94,7 @@ void AuralSensor::deliver(const WorldState& world, std::mt19937_64& rng, const D
         const Vec2 rel = say->position - listener.pos;
         const double dir = normalizeDeg(std::atan2(rel.y(), rel.x()) * kDegPerRad - listener.body_committed);
         text_.clear();
-        text_.put("(hear ").putInt(time).put(' ').putInt(static_cast<int>(dir));
-        if (teammates) text_.put(" our ").putInt(say->speaker.unum);
-        else text_.put(" opp");
-        text_.put(" \"").put(say->text).put("\")");
+        dialect.playerHear(time, static_cast<int>(dir), teammates, say->speaker.unum, say->text, text_);
         send(listener.id, text_.view());
       }
     }

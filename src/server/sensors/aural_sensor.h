@@ -24,6 +24,9 @@ class AuralSensor {
   explicit AuralSensor(const ServerParam& sp);
 
   void queue(const std::vector<SayMessage>& says);
+  // Version 7 listeners hear a say at once, in the cycle it was said (rcssserver's v7 audio sender
+  // keeps nothing for the next cycle); later versions get it through deliver().
+  void deliverAtOnce(const WorldState& world, const std::vector<SayMessage>& says, const Deliver& send);
   bool hasQueued() const { return !queued_.empty(); }
 
   // One new cycle: refills capacities, then delivers every queued say that gets through.

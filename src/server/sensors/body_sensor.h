@@ -1,6 +1,6 @@
 #pragma once
-// `sense_body` (spec 7) for protocol 18/19 clients (v13-17 grammar without change_focus/focus_point
-// for older versions), and `fullstate` (spec 7.1) in global coordinates.
+// `sense_body` (spec 7) and `fullstate` (spec 7.1, global coordinates) in the dialect of the
+// player's protocol version (player_serializer.h).
 #include "common/params/server_param.h"
 #include "server/core/world_state.h"
 #include "server/sensors/message_buffer.h"
@@ -10,7 +10,7 @@ namespace pg::server {
 // Appends `(sense_body TIME ...)` for `id`.
 void buildSenseBody(const WorldState& world, const ServerParam& sp, PlayerId id, MessageBuffer& out);
 
-// Appends `(fullstate TIME ...)` for `id` (v13+ layout).
+// Appends `(fullstate TIME ...)` for `id` (the layout of its version family).
 void buildFullstate(const WorldState& world, const ServerParam& sp, PlayerId id, MessageBuffer& out);
 
 }  // namespace pg::server

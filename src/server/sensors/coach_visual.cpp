@@ -7,7 +7,11 @@
 
 namespace pg::server {
 
-void buildSeeGlobal(const WorldState& world, const ServerParam& sp, MessageBuffer& out) {
+void buildSeeGlobal(const WorldState& world, const ServerParam& sp, MessageBuffer& out, double version) {
+  // rcssserver's coach visual families: 7 (neither pointing nor flags), 8-12 (pointing, " t"),
+  // 13 and later (pointing, " t" or " k").
+  const bool pointing = version >= 8.0;
+  const bool kicked = version >= 13.0;
   // Goals in rcssserver's field order: right, then left.
   out.put("(see_global ").putInt(world.game.time).put(" ((g r) 52.5 0) ((g l) -52.5 0)");
   const BallState& b = world.ball;
@@ -18,12 +22,12 @@ void buildSeeGlobal(const WorldState& world, const ServerParam& sp, MessageBuffe
     putShortPlayerName(world, p, out);
     out.spaceNumber(p.pos.x()).spaceNumber(p.pos.y()).spaceNumber(p.vel.x()).spaceNumber(p.vel.y());
     out.spaceInt(truncatedWireDegrees(p.body_committed)).spaceInt(truncatedWireDegrees(p.neck_committed));
-    if (p.arm.pointing(sp.point_to_duration)) {
+    if (pointing && p.arm.pointing(sp.point_to_duration)) {
       const Vec2 rel = p.arm.target - p.pos;
       out.spaceInt(static_cast<int>(std::rint(normalizeDeg(std::atan2(rel.y(), rel.x()) * kDegPerRad))));
     }
-    if (p.tackling()) out.put(" t");
-    else if (p.kickedLastCycle()) out.put(" k");
+    if (pointing && p.tackling()) out.put(" t");
+    else if (kicked && p.kickedLastCycle()) out.put(" k");
     out.put(')');
   }
   out.put(')');

@@ -8,7 +8,8 @@
 
 namespace pg::server {
 
-void buildSeeGlobal(const WorldState& world, const ServerParam& sp, MessageBuffer& out);
+// `version`: the coach's protocol version (7 <= version < 20).
+void buildSeeGlobal(const WorldState& world, const ServerParam& sp, MessageBuffer& out, double version = 19.0);
 
 // rcssserver's short player name in coach messages: (p "TEAM" UNUM[ goalie]), without the type.
 void putShortPlayerName(const WorldState& world, const PlayerState& p, MessageBuffer& out);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/field/landmarks.h"
+#include "server/sensors/player_serializer.h"
 
 namespace pg::server {
 namespace {
@@ -81,6 +82,8 @@ int synchSeeInterval(ViewWidth width) {
 struct VisualSensor::Observer {
   const PlayerState* state;
   const PlayerType* type;
+  const PlayerSerializer* dialect;  // the observer's protocol family
+  VisualFade fade;
   Vec2 pos;
   Vec2 vel;
   double body_rad;
@@ -158,8 +161,14 @@ void VisualSensor::build(const WorldState& world, PlayerId observer, std::mt1993
   self.half_view_rad = viewAngleDeg(me, sp_) * 0.5 * kPi / 180.0;
   self.head_unit = Vec2(std::cos(self.head_rad), std::sin(self.head_rad));
   self.cos_view_margin = std::cos(std::min(self.half_view_rad + 1.0e-6, kPi));
-  const double focus_dir = self.head_rad + me.focus_dir * kPi / 180.0;
-  self.focus_point = me.pos + Vec2(me.focus_dist * std::cos(focus_dir), me.focus_dist * std::sin(focus_dir));
+  self.dialect = &PlayerSerializer::forVersion(me.version);
+  self.fade = self.dialect->fade(*self.type);
+  if (self.dialect->focusPointNoise()) {
+    const double focus_dir = self.head_rad + me.focus_dir * kPi / 180.0;
+    self.focus_point = me.pos + Vec2(me.focus_dist * std::cos(focus_dir), me.focus_dist * std::sin(focus_dir));
+  } else {
+    self.focus_point = me.pos;
+  }
   self.gaussian = me.gaussian_see;
   self.dist_qstep = sp_.quantize_step;
   self.land_qstep = sp_.quantize_step_l;
@@ -193,7 +202,7 @@ void VisualSensor::addLandmarks(const Observer& self, std::mt19937_64& rng, Mess
     }
     out.put(" (").put(names[i]).spaceNumber(noisy).spaceInt(roundedDeg(ang));
     const double p_no_vel =
-        fadeProbability(noisy, self.type->flag_chg_far_length, self.type->flag_chg_too_far_length);
+        fadeProbability(noisy, self.fade.flag_far, self.fade.flag_too_far);
     if (!decide(p_no_vel, rng)) {
       double dist_chg = 0.0, dir_chg = 0.0;
       self.motion(Vec2(0.0, 0.0), rel, actual, noisy, dist_chg, dir_chg);
@@ -216,7 +225,7 @@ void VisualSensor::addBall(const Observer& self, const BallState& ball, std::mt1
     return;
   }
   out.put(" ((b)").spaceNumber(noisy).spaceInt(roundedDeg(ang));
-  const double p_no_vel = fadeProbability(noisy, self.type->ball_vel_far_length, self.type->ball_vel_too_far_length);
+  const double p_no_vel = fadeProbability(noisy, self.fade.ball_far, self.fade.ball_too_far);
   if (!decide(p_no_vel, rng)) {
     double dist_chg = 0.0, dir_chg = 0.0;
     self.motion(ball.vel, rel, actual, noisy, dist_chg, dir_chg);
@@ -239,7 +248,7 @@ void VisualSensor::addPlayer(const Observer& self, const WorldState& world, cons
     return;
   }
   const int dir = roundedDeg(ang);
-  if (decide(fadeProbability(noisy, self.type->team_far_length, self.type->team_too_far_length), rng)) {
+  if (decide(fadeProbability(noisy, self.fade.team_far, self.fade.team_too_far), rng)) {
     out.put(" ((p)").spaceNumber(noisy).spaceInt(dir).put(')');
     return;
   }
@@ -248,7 +257,7 @@ void VisualSensor::addPlayer(const Observer& self, const WorldState& world, cons
   const std::string& fixed = other.id.side == Side::Left ? sp_.fixed_teamname_l : sp_.fixed_teamname_r;
   const std::string& team = (!teammate && !fixed.empty()) ? fixed : world.game.team_names[sideIndex(other.id.side)];
   const bool with_unum =
-      !decide(fadeProbability(noisy, self.type->unum_far_length, self.type->unum_too_far_length), rng);
+      !decide(fadeProbability(noisy, self.fade.unum_far, self.fade.unum_too_far), rng);
   out.put(" ((p \"").put(team).put('"');
   if (with_unum) {
     out.spaceInt(other.id.unum);
@@ -264,7 +273,7 @@ void VisualSensor::addPlayer(const Observer& self, const WorldState& world, cons
     out.spaceInt(roundedDeg(normalizeRad(other_body - self.body_rad - self.neck_rad)));
     out.spaceInt(roundedDeg(normalizeRad(other_body + other_neck - self.body_rad - self.neck_rad)));
   }
-  if (other.arm.pointing(sp_.point_to_duration)) {
+  if (self.dialect->seesPointing() && other.arm.pointing(sp_.point_to_duration)) {
     // Arm direction relative to our head, blurred more the farther the pointer is.
     const Vec2 to_target = other.arm.target - other.pos;
     const double dir_rad = normalizeRad(std::atan2(to_target.y(), to_target.x()) - self.head_rad);
@@ -273,8 +282,7 @@ void VisualSensor::addPlayer(const Observer& self, const WorldState& world, cons
     const double noisy_dir = std::normal_distribution<double>(dir_rad, sigma)(rng);
     out.spaceInt(static_cast<int>(normalizeRad(noisy_dir) * 180.0 / kPi));
   }
-  if (other.tackling()) out.put(" t");
-  else if (other.kickedLastCycle()) out.put(" k");
+  self.dialect->seenPlayerState(other, out);
   out.put(')');
 }
 
