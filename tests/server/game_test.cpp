@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 
 #include "server/log/rcg_reader.h"
@@ -43,9 +44,13 @@ struct GameRun {
   std::string rcg_path;
   int exit_code = 0;
   long thinks = 0;
+  long sees = 0, errors = 0;
 };
 
-GameRun playGame(const std::filesystem::path& dir, std::uint64_t seed) {
+// `version`: the protocol version of all 22 clients. `beta11_extra`: more for Beta 11 to send each
+// think phase, in datagrams of their own (lines), before its script and (done).
+GameRun playGame(const std::filesystem::path& dir, std::uint64_t seed, int version = 19,
+                 const std::function<std::string(int think)>& beta11_extra = {}) {
   std::filesystem::create_directories(dir);
   TestServer server({"server::synch_mode=true", "server::auto_mode=true", "server::half_time=10",
                      "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false", "server::kick_off_wait=5",
@@ -54,14 +59,24 @@ GameRun playGame(const std::filesystem::path& dir, std::uint64_t seed) {
                      "server::game_log_dir=" + dir.string(), "--seed", std::to_string(seed), "--pregame-pause-ms",
                      "100"});
   ScriptedPlayers players;
-  if (auto e = players.connect(server.port(), "Alpha", 11)) ADD_FAILURE() << *e;
-  if (auto e = players.connect(server.port(), "Beta", 11)) ADD_FAILURE() << *e;
+  if (auto e = players.connect(server.port(), "Alpha", 11, version)) ADD_FAILURE() << *e;
+  if (auto e = players.connect(server.port(), "Beta", 11, version)) ADD_FAILURE() << *e;
   GameRun run;
-  run.thinks = players.serve(script, 400ms);
+  run.thinks = players.serve(
+      [&](const ScriptedPlayer& p, int think) {
+        if (beta11_extra && p.side == 'r' && p.unum == 11) return beta11_extra(think) + "\n" + script(p, think);
+        return script(p, think);
+      },
+      400ms);
   server.join();
   run.out = server.out();
   run.exit_code = server.exitCode();
   run.rcg_path = server.app().finalGameLog();
+  for (const auto& p : players.players()) {
+    if (beta11_extra && p->side == 'r' && p->unum == 11) continue;
+    run.sees += p->sees;
+    run.errors += p->errors;
+  }
   return run;
 }
 
@@ -118,6 +133,43 @@ TEST_F(GameTest, SameSeedAndSameClientsGiveTheSameGameLog) {
   for (std::size_t i = 0; i < la.size(); ++i) ASSERT_EQ(la[i], lb[i]) << "line " << i + 1;
   const GameRun c = playGame(root_ / "c", 6);
   EXPECT_NE(linesWithoutMessages(c.rcg_path), la) << "a different seed should give a different game";
+}
+
+// Issue 22: a short game of version 9 clients (what UvA Trilearn Base 2003 speaks). They have no
+// synch see: their sees come on rcssserver's visual ticks, two in three cycles with the normal view.
+TEST_F(GameTest, ShortGameOfVersion9ClientsRepeatsWithTheSameSeed) {
+  const GameRun a = playGame(root_ / "v9a", 7, 9);
+  EXPECT_EQ(a.exit_code, 0);
+  EXPECT_NE(a.out.find("RESULT Alpha "), std::string::npos) << a.out;
+  EXPECT_EQ(a.errors, 0);
+  EXPECT_GE(a.sees, 22L * 200 * 2 / 3);
+  EXPECT_LE(a.sees, 22L * 260 * 2 / 3);
+  std::string error;
+  const auto log = readRcg(a.rcg_path, &error);
+  ASSERT_TRUE(log) << error;
+  ASSERT_FALSE(log->playmodes.empty());
+  EXPECT_EQ(log->playmodes.back(), (std::pair<int, std::string>{200, "time_over"}));
+  bool ball_moved = false;
+  for (const ShowFrame& f : log->shows) ball_moved = ball_moved || f.bx != 0.0 || f.by != 0.0;
+  EXPECT_TRUE(ball_moved);
+  const GameRun b = playGame(root_ / "v9b", 7, 9);
+  EXPECT_EQ(linesWithoutMessages(a.rcg_path), linesWithoutMessages(b.rcg_path));
+}
+
+// The hostile-client case for an old client: Beta 11 speaks version 9 and sends malformed and
+// truncated commands every think phase, in datagrams of their own. It is answered with errors, and
+// the game is the one its honest twin plays.
+TEST_F(GameTest, AHostileVersion9ClientDoesNotChangeTheOthersGame) {
+  const GameRun honest = playGame(root_ / "honest", 8, 9);
+  const GameRun hostile = playGame(root_ / "hostile", 8, 9, [](int think) {
+    static const char* kBad[] = {"(dash", "(turn abc)", "(kick 10)", "(move 1 2 3 4)", "((dash 10))", "dash 100)",
+                                 "(catch)", "(change_view wide x)", "(say)", "(fly 3)", "(tackle", "(init Beta (version 9))"};
+    return std::string(kBad[think % 12]) + "\n" + kBad[(think + 5) % 12];
+  });
+  EXPECT_EQ(hostile.exit_code, 0);
+  EXPECT_EQ(hostile.errors, 0);  // the other 21 players
+  EXPECT_NE(hostile.out.find("RESULT Alpha "), std::string::npos) << hostile.out;
+  EXPECT_EQ(linesWithoutMessages(honest.rcg_path), linesWithoutMessages(hostile.rcg_path));
 }
 
 // A drawn game with penalty_shoot_outs on: the clients only (move) and (done), so every penalty is

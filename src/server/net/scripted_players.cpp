@@ -4,6 +4,17 @@
 #include <unistd.h>
 
 namespace pg::server {
+namespace {
+
+// The number of player types a player_param message announces: (player_types N) from version 8 on,
+// the first value before.
+int playerTypesOf(const std::string& player_param) {
+  const auto named = player_param.find("(player_types ");
+  if (named != std::string::npos) return std::atoi(player_param.c_str() + named + 14);
+  return std::atoi(player_param.c_str() + 13);
+}
+
+}  // namespace
 
 std::optional<std::string> ScriptedPlayers::connect(int port, const std::string& team, int count, int version) {
   for (int i = 0; i < count; ++i) {
@@ -17,11 +28,14 @@ std::optional<std::string> ScriptedPlayers::connect(int port, const std::string&
     if (reply->rfind("(init ", 0) != 0) return "init refused: " + *reply;
     p->side = (*reply)[6];
     p->unum = std::atoi(reply->c_str() + 8);
-    // The rest of the welcome: parameters, types, (ok synch_see).
+    // The rest of the welcome: parameters, types and, from version 18 on, (ok synch_see).
+    int types = -1, types_seen = 0;
     for (;;) {
       const auto m = p->client.receive(std::chrono::milliseconds(5000));
       if (!m) return "welcome of " + team + " #" + std::to_string(i + 1) + " incomplete";
       if (*m == "(ok synch_see)") break;
+      if (m->rfind("(player_param", 0) == 0) types = playerTypesOf(*m);
+      if (m->rfind("(player_type", 0) == 0 && ++types_seen == types && version < 18) break;
     }
     p->client.connectToServer();  // from now on it talks to its server socket only
     players_.push_back(std::move(p));
@@ -49,7 +63,13 @@ long ScriptedPlayers::serve(const Script& script, std::chrono::milliseconds idle
       p.client.receiveQueued(inbox);
       for (std::string& m : inbox) {
         if (m.rfind("(think)", 0) == 0) {
-          p.client.send(script ? script(p, p.thinks) + "(done)" : std::string("(done)"));
+          std::string commands = script ? script(p, p.thinks) : std::string();
+          // Lines before the last go out as datagrams of their own.
+          for (auto nl = commands.find('\n'); nl != std::string::npos; nl = commands.find('\n')) {
+            p.client.send(commands.substr(0, nl));
+            commands.erase(0, nl + 1);
+          }
+          p.client.send(commands + "(done)");
           ++p.thinks;
           ++answered;
         } else if (m.rfind("(sense_body ", 0) == 0) {

@@ -1,6 +1,7 @@
 #pragma once
-// Minimal scripted players for tests and benchmarks: they connect like real v18/19 clients, answer
-// every `(think)` with a scripted command list followed by `(done)`, and count what they receive.
+// Minimal scripted players for tests and benchmarks: they connect like real clients of a protocol
+// version (7 <= V < 20), answer every `(think)` with a scripted command list followed by `(done)`,
+// and count what they receive.
 // All players share one poll() loop in the calling thread.
 #include <chrono>
 #include <functional>
@@ -25,7 +26,8 @@ struct ScriptedPlayer {
 
 class ScriptedPlayers {
  public:
-  // Commands to send before `(done)` for the player's `think`-th think phase (0-based).
+  // Commands to send before `(done)` for the player's `think`-th think phase (0-based). Lines before
+  // the last (separated by '\n') are sent as datagrams of their own, before the one that ends with (done).
   using Script = std::function<std::string(const ScriptedPlayer&, int think)>;
 
   // Connects `count` players of `team` (the first one as goalie) to 127.0.0.1:port. Error text on failure.
