@@ -3,8 +3,16 @@
 mode and records every message they receive, so that two servers (ours and a real rcssserver 19) can
 be compared message by message.
 
-  server_probe.py record --out FILE [--host H] [--port 6000] [--coach-port 6001] [--version 19]
-  server_probe.py compare A B
+  server_probe.py record --out FILE [--host H] [--port 6000] [--coach-port 6001] [--version V]
+  server_probe.py compare A B [--ignore-ports] [--strict]
+
+--version V (7 <= V < 20, default 19) is the protocol version of both the player and the trainer.
+Below 18 the player does not ask for synch see (it would change its see timing): it gets its see
+messages on rcssserver's send_step/4 visual ticks, whose place in the server's 300 ms window depends
+on the think phase in which the init arrived. `record` prints the see pattern of the first phases and
+the window places that give it; two records compare message for message only when they share the
+place (record the real server again until they do: our server's window starts with the first player,
+so its probe player always connects in place 0).
 
 Start the server with noise off and the trainer allowed, e.g.
 
@@ -94,7 +102,52 @@ class Peer:
         return out
 
 
+def see_pattern(lines, phases=4):
+    """Per think phase 0..phases-1 of the player: "P" for a see before its sense_body (the visual tick
+    before the step), "S" for one after it, "-" for none."""
+    out = []
+    for p in range(phases):
+        seq, seen_body = "", False
+        for phase, who, msg in lines:
+            if phase != p or who != "player":
+                continue
+            if kind(msg) == "sense_body":
+                seen_body = True
+            elif kind(msg) == "see":
+                seq += "S" if seen_body else "P"
+        out.append(seq or "-")
+    return tuple(out)
+
+
+def expected_patterns(phases=4):
+    """The see pattern of a normal-view client that connected in each place (0-2) of rcssserver's
+    300 ms window: per phase one tick before the step, then 2, 1, 2 after it by the place; a see on
+    every 4th tick since the init (rcssserver's visual_send_interval)."""
+    result = {}
+    for place in range(3):
+        ticks, pattern = 0, []
+        for k in range(phases):
+            seq = ""
+            pos = (place + k) % 3
+            for when in ["P"] + ["S"] * (1 if pos == 1 else 2):
+                ticks += 1
+                if ticks >= 4:
+                    ticks = 0
+                    seq += when
+            pattern.append(seq or "-")
+        result[place] = tuple(pattern)
+    return result
+
+
+def steps_for(version):
+    """STEPS, without the (synch_see) request for a client below 18."""
+    if float(version) >= 18:
+        return STEPS
+    return [([t for t in trainer], [c for c in player if c != "(synch_see)"]) for trainer, player in STEPS]
+
+
 def record(args):
+    steps = steps_for(args.version)
     lines = []
     player = Peer(args.host, args.port, "player")
     trainer = Peer(args.host, args.coach_port, "trainer")
@@ -103,7 +156,7 @@ def record(args):
     player.send(f"(init {TEAM} (version {args.version}))")
     phase = 0
     step = -1
-    while step < len(STEPS):
+    while step < len(steps):
         try:
             msg = player.receive()
         except socket.timeout:
@@ -113,9 +166,9 @@ def record(args):
             continue
         phase += 1
         step += 1
-        if step >= len(STEPS):
+        if step >= len(steps):
             break
-        trainer_cmds, player_cmds = STEPS[step]
+        trainer_cmds, player_cmds = steps[step]
         lines += [(phase, "trainer", m) for m in trainer.pending()]
         for cmd in trainer_cmds:
             trainer.send(cmd)
@@ -128,6 +181,11 @@ def record(args):
         for phase, who, msg in lines:
             out.write(f"{phase}\t{who}\t{msg}\n")
     print(f"server_probe: {len(lines)} messages in {phase} think phases written to {args.out}")
+    if float(args.version) < 18:
+        pattern = see_pattern(lines)
+        places = [p for p, e in expected_patterns().items() if e == pattern]
+        print(f"server_probe: see pattern of phases 0-3: {' '.join(pattern)};"
+              f" connected in window place {' or '.join(map(str, places)) or '?'}")
 
 
 def kind(msg):
@@ -192,14 +250,23 @@ def see_diff(a, b):
     return out, draws
 
 
+PORT_ENTRIES = re.compile(r"\((port|coach_port|olcoach_port) \d+\)")
+
+
 def compare(args):
     a, b = load(args.a), load(args.b)
-    same = different = draws = 0
+    if args.ignore_ports:
+        # The server's own ports, when one server ran on other ports than the record's.
+        for phases in (a, b):
+            for msgs in phases.values():
+                msgs[:] = [(who, PORT_ENTRIES.sub(r"(\1 PORT)", msg)) for who, msg in msgs]
+    same = different = draws = kinds_differ = 0
     for phase in sorted(set(a) | set(b)):
         ma, mb = a.get(phase, []), b.get(phase, [])
         ka = [f"{who}:{kind(msg)}" for who, msg in ma]
         kb = [f"{who}:{kind(msg)}" for who, msg in mb]
         if ka != kb:
+            kinds_differ += 1
             print(f"phase {phase}: message kinds differ\n  A: {' '.join(ka)}\n  B: {' '.join(kb)}")
         used = set()
         for who, msg in ma:
@@ -227,6 +294,8 @@ def compare(args):
             print(f"phase {phase} {who} {kind(msg)}: {field_diff(msg, other)}")
     print(f"server_probe: {same} messages equal, {different} differ"
           f" ({draws} change fields present on one side only: random draws)")
+    if args.strict and (different or kinds_differ):
+        sys.exit(1)
 
 
 def main():
@@ -237,11 +306,14 @@ def main():
     rec.add_argument("--host", default="127.0.0.1")
     rec.add_argument("--port", type=int, default=6000)
     rec.add_argument("--coach-port", type=int, default=6001)
-    rec.add_argument("--version", default="19", help="protocol version of both clients (18 or 19)")
+    rec.add_argument("--version", default="19", help="protocol version of both clients (7 <= V < 20)")
     cmp_ = sub.add_parser("compare")
     cmp_.add_argument("a")
     cmp_.add_argument("b")
     cmp_.add_argument("--ignore", nargs="*", default=[], help="message kinds whose field differences are not printed")
+    cmp_.add_argument("--ignore-ports", action="store_true",
+                      help="ignore the port, coach_port and olcoach_port entries of server_param")
+    cmp_.add_argument("--strict", action="store_true", help="exit 1 when any message or phase differs")
     args = parser.parse_args()
     record(args) if args.command == "record" else compare(args)
 

@@ -13,7 +13,7 @@ passgrad_add_test(server_sensors_test
 if(TARGET server_app)
   passgrad_add_test(server_protocol_test
     SOURCES protocol_test.cpp session_replay_test.cpp sense_body_angle_test.cpp coach_test.cpp repeated_init_test.cpp
-            old_protocols_test.cpp
+            old_protocols_test.cpp probe_fixture_test.cpp
     LIBS server_app)
 endif()
 if(TARGET server_app)
