@@ -260,7 +260,27 @@ def compare(args):
         for phases in (a, b):
             for msgs in phases.values():
                 msgs[:] = [(who, PORT_ENTRIES.sub(r"(\1 PORT)", msg)) for who, msg in msgs]
+    # What the trainer hears of the player's say travels on its own socket while the player thinks:
+    # which phase's pending read catches it is a matter of timing, so these are compared in order,
+    # apart from the phases.
+    def take_trainer_says(phases):
+        out = []
+        for p in sorted(phases):
+            keep = []
+            for who, msg in phases[p]:
+                if who == "trainer" and kind(msg) == "hear (p":
+                    out.append(msg)
+                else:
+                    keep.append((who, msg))
+            phases[p] = keep
+        return out
+    says_a, says_b = take_trainer_says(a), take_trainer_says(b)
     same = different = draws = kinds_differ = 0
+    if says_a != says_b:
+        different += 1
+        print(f"trainer hears of the player's say differ:\n  A: {says_a}\n  B: {says_b}")
+    else:
+        same += len(says_a)
     for phase in sorted(set(a) | set(b)):
         ma, mb = a.get(phase, []), b.get(phase, [])
         ka = [f"{who}:{kind(msg)}" for who, msg in ma]
