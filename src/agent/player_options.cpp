@@ -17,10 +17,8 @@ constexpr const char* kUsage =
     "              [--log-level off|error|info|debug|trace] [--reconnect UNUM]\n"
     "              [--policy learn|greedy|random] [--weights DIR] [--temperature T] [--learning-rate EPS]\n"
     "              [--episode-log FILE] [--decision-log FILE] [--reward-baseline none|running_mean]\n"
-    "              [--reward inverse_length|remaining_length|territory|goal]
-"
-    "              [--profile uva2003|uva2003-demeer5|passgrad|FILE] [base-team settings: see conf/profiles]
-"
+    "              [--reward inverse_length|remaining_length|territory|goal]\n"
+    "              [--profile uva2003|uva2003-demeer5|passgrad|FILE] [base-team settings: see conf/profiles]\n"
     "              [--formations uva-433|uva-442|passgrad|FILE]";
 
 // Options that may appear on the command line and in the conf file.
