@@ -22,14 +22,13 @@
 #include <string>
 #include <vector>
 
+#include "rcg_touches.h"
 #include "server/log/rcg_reader.h"
 
 namespace {
 
 using pg::server::RcgLog;
 using pg::server::ShowFrame;
-using pg::server::ShowPlayer;
-namespace bits = pg::server::player_state_bits;
 
 constexpr double kBallDecay = 0.94;
 constexpr double kGoalLineX = 52.5;
@@ -45,13 +44,7 @@ struct SetPlayFigures {
   int count = 0, total_cycles = 0, max_cycles = 0;
 };
 
-struct Touch {
-  int time = 0;
-  int side = 0;  // 0 left, 1 right
-  int unum = 0;
-  bool kick = false;
-  double bvx = 0, bvy = 0, bx = 0, by = 0;  // ball after the step
-};
+using pg::bench::Touch;
 
 bool isSetPlayMode(const std::string& m) {
   for (const char* p : {"kick_off_", "kick_in_", "corner_kick_", "goal_kick_", "free_kick_", "indirect_free_kick_"})
@@ -145,30 +138,17 @@ GameFigures analyse(const RcgLog& log) {
       f.max_cycles = std::max(f.max_cycles, end - t);
     }
   }
-  // Touches in play, in order.
-  std::vector<Touch> touches;
-  std::size_t mode_index = 0;
-  std::string mode = "before_kick_off";
-  std::vector<std::pair<int, bool>> play_stops;  // times at which play stopped (mode left play_on)
-  for (const ShowFrame& f : log.shows) {
-    while (mode_index < log.playmodes.size() && log.playmodes[mode_index].first <= f.time) {
-      const std::string next = log.playmodes[mode_index].second;
-      if (mode == "play_on" && next != "play_on") play_stops.emplace_back(log.playmodes[mode_index].first, true);
-      mode = next;
-      ++mode_index;
-    }
-    g.last_time = f.time;
-    for (const ShowPlayer& p : f.players) {
-      if (p.unum <= 0) continue;
-      const int side = p.side == pg::Side::Left ? 0 : 1;
-      const bool kick = (p.state & bits::kKick) != 0;
-      const bool tackle = (p.state & bits::kTackle) != 0;
-      const bool caught = (p.state & bits::kCatch) != 0;
-      if (kick) ++g.team[side].kicks;
-      if (caught) ++g.team[side].catches;
-      if (kick || tackle || caught) touches.push_back({f.time, side, p.unum, kick, f.bvx, f.bvy, f.bx, f.by});
-    }
+  // Touches in order (bench/common/rcg_touches.h), and the times at which play stopped.
+  const std::vector<Touch> touches = pg::bench::touchesOf(log);
+  for (const Touch& t : touches) {
+    if (t.kick) ++g.team[t.side].kicks;
+    if (t.caught) ++g.team[t.side].catches;
   }
+  if (!log.shows.empty()) g.last_time = log.shows.back().time;
+  std::vector<std::pair<int, bool>> play_stops;  // times at which play stopped (mode left play_on)
+  const std::vector<std::string> modes = pg::bench::modeAtShows(log);
+  for (std::size_t i = 1; i < modes.size(); ++i)
+    if (modes[i - 1] == "play_on" && modes[i] != "play_on") play_stops.emplace_back(log.shows[i].time, true);
   const auto stoppedBetween = [&](int a, int b) {
     return std::any_of(play_stops.begin(), play_stops.end(), [&](const auto& s) { return s.first > a && s.first <= b; });
   };

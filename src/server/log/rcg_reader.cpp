@@ -44,6 +44,7 @@ std::optional<RcgLog> readRcg(const std::string& path, std::string* error, bool 
       std::string mode;
       if (!(s >> t >> mode)) return bad(line_no, "playmode");
       log.playmodes.emplace_back(t, mode);
+      log.playmode_shows.push_back(log.shows.size());
     } else if (line.rfind("(team ", 0) == 0) {
       TeamRecord t;
       if (!readTeam(line, t)) return bad(line_no, "team");

@@ -1,5 +1,6 @@
 #pragma once
 // Reads a text game log (.rcg v5/v6) into its records, for tests, tools and round-trip checks.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct RcgLog {
   std::string server_param, player_param;
   std::vector<std::string> player_types;
   std::vector<std::pair<int, std::string>> playmodes;  // (time, mode)
+  std::vector<std::size_t> playmode_shows;  // parallel to playmodes: the shows read before each one
   std::vector<TeamRecord> teams;
   std::vector<std::string> messages;    // the `(msg ...)` lines verbatim
   std::vector<ShowFrame> shows;
