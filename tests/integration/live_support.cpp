@@ -361,6 +361,7 @@ void Trainer::handle(const std::string& datagram, const Script& script, bool& st
     if (who == "referee") {
       while (!what.empty() && what.back() == ')') what.pop_back();
       referee_.emplace_back(time, what);
+      referee_frames_.push_back(frames_.size());
     }
   }
 }

@@ -133,6 +133,8 @@ class Trainer {
   const std::vector<TruthFrame>& frames() const { return frames_; }
   // Referee messages heard, with the time they came (e.g. "goalie_catch_ball_l").
   const std::vector<std::pair<int, std::string>>& referee() const { return referee_; }
+  // Parallel to referee(): how many see_global frames had come before each referee message.
+  const std::vector<std::size_t>& refereeFrames() const { return referee_frames_; }
   const ServerParam& serverParam() const { return sp_; }
   const PlayerType& playerType(int id) const;
 
@@ -145,6 +147,7 @@ class Trainer {
   std::vector<PlayerType> types_;
   std::vector<TruthFrame> frames_;
   std::vector<std::pair<int, std::string>> referee_;
+  std::vector<std::size_t> referee_frames_;
 };
 
 // ---- the scenario player's estimates ----
