@@ -147,7 +147,8 @@ play_one() {
       kill -0 "$server_pid" 2>/dev/null || break
       sleep 0.05
     done
-    coach_port=$(sed -n 's/.*online coach on [^:]*:\([0-9]*\).*/\1/p' "$dir/server.out" | head -n 1)
+    # "..., online coaches on PORT (synch mode)"
+    coach_port=$(sed -n 's/.*online coach[a-z]* on \([0-9]*\).*/\1/p' "$dir/server.out" | head -n 1)
   fi
   if [ -z "$port" ] || ! kill -0 "$server_pid" 2>/dev/null; then
     echo "play_games: the server did not start:" >&2; cat "$dir/server.err" >&2
