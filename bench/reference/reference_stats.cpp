@@ -153,6 +153,25 @@ std::optional<Pairing> readPairing(const fs::path& dir) {
   return p;
 }
 
+// The share of all goals of the pairing by scorer number (pooled over games).
+std::string scorerShares(const Pairing& p) {
+  double goals = 0;
+  for (double g : p.values.count("goals") ? p.values.at("goals") : std::vector<double>{}) goals += g;
+  std::ostringstream out;
+  out << "share of the " << goals << " goals by scorer number:";
+  for (const std::string& name : p.names) {
+    if (name.rfind("scorer.", 0) != 0) continue;
+    double n = 0;
+    for (double v : p.values.at(name)) n += std::isnan(v) ? 0 : v;
+    if (n > 0 && goals > 0) out << " " << name.substr(7) << " " << std::lround(100 * n / goals) << " %";
+  }
+  return out.str();
+}
+
+bool allZero(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return x == 0; });
+}
+
 void printTable(const fs::path& dir, const Pairing& p) {
   std::printf("pairing %s: %zu games; mean over games, 95 %% Student t interval (n-1 df), sd\n",
               dir.string().c_str(), p.games.size());
@@ -162,6 +181,7 @@ void printTable(const fs::path& dir, const Pairing& p) {
     const Sample s = pg::reference::sampleOf(p.values.at(name));
     std::printf("%-28s %4d %10.3f   [%9.3f, %9.3f] %10.3f\n", name.c_str(), s.n, s.mean, s.low, s.high, s.sd);
   }
+  std::printf("%s\n", scorerShares(p).c_str());
 }
 
 void writePairingCsv(const fs::path& dir, const Pairing& p) {
@@ -228,13 +248,17 @@ int compare(const fs::path& a_dir, const fs::path& b_dir) {
   std::vector<std::string> names = a->names;
   for (const std::string& n : b->names)
     if (!a->values.count(n)) names.push_back(n);
-  int outside = 0;
+  int outside = 0, zero = 0;
   for (const std::string& name : names) {
     const auto values = [&](const Pairing& p) {
       const auto it = p.values.find(name);
       if (it != p.values.end()) return it->second;
       return std::vector<double>(p.games.size(), pg::reference::isCount(name) ? 0.0 : std::nan(""));
     };
+    if (allZero(values(*a)) && allZero(values(*b))) {
+      ++zero;
+      continue;
+    }
     const Sample sa = pg::reference::sampleOf(values(*a));
     const Sample sb = pg::reference::sampleOf(values(*b));
     const auto w = pg::reference::welch(sb, sa);
@@ -243,7 +267,9 @@ int compare(const fs::path& a_dir, const fs::path& b_dir) {
     std::printf("%-26s %9.3f [%8.3f,%9.3f] %9.3f [%8.3f,%9.3f] %8.2f %8.4f %s\n", name.c_str(), sa.mean, sa.low,
                 sa.high, sb.mean, sb.low, sb.high, w.t, w.p, out ? "out" : "");
   }
-  std::printf("%d of %zu figures of B lie outside A's interval\n", outside, names.size());
+  std::printf("%d of %zu figures of B lie outside A's interval (%d figures, 0 in every game of both, not shown)\n",
+              outside, names.size() - zero, zero);
+  std::printf("A: %s\nB: %s\n", scorerShares(*a).c_str(), scorerShares(*b).c_str());
   return 0;
 }
 
