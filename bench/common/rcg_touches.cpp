@@ -15,11 +15,13 @@ std::vector<Touch> touchesOf(const pg::server::RcgLog& log) {
     for (const pg::server::ShowPlayer& p : f.players) {
       if (p.unum <= 0 || p.unum > 11) continue;
       const int side = p.side == pg::Side::Left ? 0 : 1;
-      const bool kick = (p.state & bits::kKick) != 0;
+      // rcssserver sets the kick (catch, tackle) bit for every such command it takes and adds the
+      // fault bit when it failed: a ball out of reach is no touch.
+      const bool kick = (p.state & bits::kKick) != 0 && (p.state & bits::kKickFault) == 0;
       const bool tackling = (p.state & bits::kTackle) != 0 && (p.state & bits::kTackleFault) == 0;
       const bool tackle = tackling && !was_tackling[side][p.unum];
       was_tackling[side][p.unum] = tackling;
-      const bool caught = (p.state & bits::kCatch) != 0;
+      const bool caught = (p.state & bits::kCatch) != 0 && (p.state & bits::kCatchFault) == 0;
       if (kick || tackle || caught) touches.push_back({f.time, i, side, p.unum, kick, tackle, caught, f.bvx, f.bvy, f.bx, f.by});
     }
   }

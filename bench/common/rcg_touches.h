@@ -19,8 +19,9 @@ struct Touch {
   double bvx = 0, bvy = 0, bx = 0, by = 0;  // the ball after the step
 };
 
-// Every kick (kick bit), successful tackle (the tackle bit without the tackle fault bit, counted in the
-// step that set it: rcssserver keeps the bits while the tackle lasts) and catch (catch bit).
+// Every kick that took place (the kick bit without the kick fault bit), successful tackle (the tackle
+// bit without the tackle fault bit, counted in the step that set it: rcssserver keeps the bits while
+// the tackle lasts) and successful catch (the catch bit without the catch fault bit).
 std::vector<Touch> touchesOf(const pg::server::RcgLog& log);
 
 // The play mode in force at each show record (the last playmode record before it in the file;

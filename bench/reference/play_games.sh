@@ -154,6 +154,10 @@ play_one() {
     echo "play_games: the server did not start:" >&2; cat "$dir/server.err" >&2
     stop_game; return 1
   fi
+  if [ -z "$coach_port" ] && [[ "$left$right" == *"{coach_port}"* ]]; then
+    echo "play_games: the server named no online coach port for {coach_port}" >&2
+    stop_game; return 1
+  fi
   local lcmd rcmd
   lcmd=$(expand "$left" "$left_team" "$dir" "$game_seed")
   rcmd=$(expand "$right" "$right_team" "$dir" "$((game_seed + 1000))")

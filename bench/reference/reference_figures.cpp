@@ -106,7 +106,8 @@ Figures figuresOf(const pg::server::RcgLog& log) {
   const std::vector<std::string> modes = pg::bench::modeAtShows(log);
 
   // Goals from the play modes; the scorer is the last player who kicked or tackled the ball before
-  // the goal (an opponent's touch makes it an own goal).
+  // the goal (an opponent's touch makes it an own goal; when players of both teams kicked in that
+  // last step, the scoring team's player).
   std::array<int, 2> goals{}, back_passes{};
   std::map<std::string, double> scorers;
   for (int n = 1; n <= 11; ++n) scorers["scorer." + std::to_string(n)] = 0;
@@ -127,6 +128,9 @@ Figures figuresOf(const pg::server::RcgLog& log) {
     for (const Touch& t : touches)
       if (t.show < at && (t.kick || t.tackle)) last = &t;
     if (!last) continue;
+    // Two players of both teams may kick in the same step; then the scoring team's player scored.
+    for (const Touch& t : touches)
+      if (t.show == last->show && (t.kick || t.tackle) && t.side == side) last = &t;
     if (last->side == side) scorers["scorer." + std::to_string(last->unum)] += 1;
     else scorers["scorer.own_goal"] += 1;
   }
@@ -146,12 +150,14 @@ Figures figuresOf(const pg::server::RcgLog& log) {
     tackles[t.side] += t.tackle ? 1 : 0;
   }
   // Commands the server took (the last record's counters) and cards (the step that set the bit).
-  std::array<int, 2> tackle_commands{}, yellow{}, red{};
+  std::array<int, 2> tackle_commands{}, yellow{}, red{}, kick_faults{}, catch_faults{};
   std::array<std::array<unsigned, 12>, 2> cards{};
   for (const pg::server::ShowFrame& f : log.shows)
     for (const pg::server::ShowPlayer& p : f.players) {
       if (p.unum <= 0 || p.unum > 11) continue;
       const int side = p.side == Side::Left ? 0 : 1;
+      kick_faults[side] += (p.state & bits::kKickFault) ? 1 : 0;
+      catch_faults[side] += (p.state & bits::kCatchFault) ? 1 : 0;
       const unsigned now = p.state & (bits::kYellowCard | bits::kRedCard);
       const unsigned before = cards[side][p.unum];
       if ((now & bits::kYellowCard) && !(before & bits::kYellowCard)) ++yellow[side];
@@ -167,7 +173,9 @@ Figures figuresOf(const pg::server::RcgLog& log) {
     out.emplace_back(name + ".r", v[1]);
   };
   both("kicks", kicks);
+  both("kick_faults", kick_faults);  // kick commands the server refused (ball out of reach, ...)
   both("catches", catches);
+  both("catch_faults", catch_faults);
   both("back_passes", back_passes);  // committed by the side named
   both("tackles", tackles);
   both("tackle_commands", tackle_commands);

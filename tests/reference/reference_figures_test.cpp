@@ -169,3 +169,37 @@ TEST(OverGames, QuantileInterpolates) {
 
 }  // namespace
 }  // namespace pg::reference
+
+namespace pg::reference {
+namespace {
+
+// rcssserver marks every kick (catch) command it took, and a failed one also with the fault bit.
+TEST(ReferenceFigures, FailedKicksAndCatchesAreNoTouches) {
+  namespace bits = server::player_state_bits;
+  server::RcgLog log;
+  log.version = 5;
+  const unsigned states[] = {bits::kKick, bits::kKick | bits::kKickFault, bits::kGoalie | bits::kCatch,
+                             bits::kGoalie | bits::kCatch | bits::kCatchFault};
+  for (int t = 1; t <= 4; ++t) {
+    server::ShowFrame f;
+    f.time = t;
+    f.players[0].side = Side::Left;
+    f.players[0].unum = 1;
+    f.players[0].state = states[t - 1];
+    log.shows.push_back(f);
+  }
+  const auto touches = bench::touchesOf(log);
+  ASSERT_EQ(touches.size(), 2u);
+  EXPECT_TRUE(touches[0].kick);
+  EXPECT_EQ(touches[0].time, 1);
+  EXPECT_TRUE(touches[1].caught);
+  EXPECT_EQ(touches[1].time, 3);
+  const auto f = asMap(figuresOf(log));
+  EXPECT_EQ(f.at("kicks.l"), 1);
+  EXPECT_EQ(f.at("kick_faults.l"), 1);
+  EXPECT_EQ(f.at("catches.l"), 1);
+  EXPECT_EQ(f.at("catch_faults.l"), 1);
+}
+
+}  // namespace
+}  // namespace pg::reference
