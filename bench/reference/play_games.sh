@@ -52,7 +52,7 @@ while [ $# -gt 0 ]; do
     --seed) seed=${2:?$usage}; shift 2 ;;
     --team-gap) team_gap=${2:?$usage}; shift 2 ;;
     --timeout) timeout=${2:?$usage}; shift 2 ;;
-    --help) sed -n 2,33p "$0"; exit 0 ;;
+    --help) sed -n 2,32p "$0"; exit 0 ;;
     --) shift; break ;;
     *) echo "play_games: unknown option '$1'" >&2; echo "$usage" >&2; exit 2 ;;
   esac

@@ -100,6 +100,26 @@ std::vector<SideEpisode> episodesOf(const pg::server::RcgLog& log) {
   return possession.episodes();
 }
 
+std::array<int, 2> silentFrom(const pg::server::RcgLog& log, int min_cycles) {
+  std::array<int, 2> from{-1, -1};
+  std::array<long, 2> last_sum{-1, -1};
+  for (const pg::server::ShowFrame& f : log.shows) {
+    std::array<long, 2> sum{};
+    for (const pg::server::ShowPlayer& p : f.players)
+      if (p.unum > 0)
+        for (int c : p.counts) sum[p.side == Side::Left ? 0 : 1] += c;
+    for (int s = 0; s < 2; ++s) {
+      if (sum[s] != last_sum[s]) from[s] = -1;
+      else if (from[s] < 0) from[s] = f.time;
+      last_sum[s] = sum[s];
+    }
+  }
+  const int end = log.shows.empty() ? 0 : log.shows.back().time;
+  for (int s = 0; s < 2; ++s)
+    if (from[s] >= 0 && end - from[s] <= min_cycles) from[s] = -1;
+  return from;
+}
+
 Figures figuresOf(const pg::server::RcgLog& log) {
   Figures out;
   const std::vector<Touch> touches = pg::bench::touchesOf(log);

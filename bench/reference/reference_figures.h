@@ -3,6 +3,7 @@
 // scored them, kicks, catches, tackles, fouls and cards, back passes, play-mode changes by mode, the
 // goalkeepers' and the ball's x positions (quantiles over the cycles of play), and the paper's
 // possession episodes with the distribution of their length L (truth_possession.h).
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +31,11 @@ std::vector<TruthSnapshot> snapshotsOf(const pg::server::RcgLog& log);
 std::vector<SideEpisode> episodesOf(const pg::server::RcgLog& log);
 
 Figures figuresOf(const pg::server::RcgLog& log);
+
+// The time from which no player of the side (0 left, 1 right) sent the server another command up to
+// the end of the log, when that silence lasted more than `min_cycles`; -1 otherwise. A team whose
+// programs stopped (crashed, hung or were killed) makes no game of that team.
+std::array<int, 2> silentFrom(const pg::server::RcgLog& log, int min_cycles = 100);
 
 // True for figures that count events: a game without such a record counts 0 (a missing quantile
 // is no value instead).

@@ -224,7 +224,22 @@ int analyse(const fs::path& dir) {
     }
     const auto log = load(*rcg);
     if (!log) continue;
-    std::ofstream out(dir / (g.filename().string() + ".csv"));
+    // A game in which a team's programs stopped is no game of that team: its figures go to
+    // game-NN.excluded.csv, outside the table.
+    const auto silent = pg::reference::silentFrom(*log);
+    std::string csv_name = g.filename().string() + ".csv";
+    if (silent[0] >= 0 || silent[1] >= 0) {
+      csv_name = g.filename().string() + ".excluded.csv";
+      std::cerr << "reference_stats: " << g.filename().string() << " left out: the "
+                << (silent[0] >= 0 ? "left" : "right") << " team sent no command from cycle "
+                << (silent[0] >= 0 ? silent[0] : silent[1]) << " on\n";
+    }
+    std::filesystem::remove(dir / (g.filename().string() + ".csv"));
+    std::filesystem::remove(dir / (g.filename().string() + ".excluded.csv"));
+    std::ofstream out(dir / csv_name);
+    if (silent[0] >= 0 || silent[1] >= 0)
+      out << "# excluded: the " << (silent[0] >= 0 ? "left" : "right") << " team sent no command from cycle "
+          << (silent[0] >= 0 ? silent[0] : silent[1]) << " on\n";
     writeGameCsv(*log, pg::reference::figuresOf(*log), *rcg, out);
     writeEpisodes(*log, dir / (g.filename().string() + ".episodes.csv"));
   }

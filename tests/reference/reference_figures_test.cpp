@@ -203,3 +203,28 @@ TEST(ReferenceFigures, FailedKicksAndCatchesAreNoTouches) {
 
 }  // namespace
 }  // namespace pg::reference
+
+namespace pg::reference {
+namespace {
+
+TEST(ReferenceFigures, ATeamThatStoppedSendingCommandsIsFound) {
+  server::RcgLog log;
+  log.version = 5;
+  for (int t = 1; t <= 400; ++t) {
+    server::ShowFrame f;
+    f.time = t;
+    f.players[0].side = Side::Left;
+    f.players[0].unum = 1;
+    f.players[0].counts[1] = t;  // the left player dashes every cycle
+    f.players[1].side = Side::Right;
+    f.players[1].unum = 1;
+    f.players[1].counts[1] = std::min(t, 150);  // the right one stops at 150
+    log.shows.push_back(f);
+  }
+  EXPECT_EQ(silentFrom(log), (std::array<int, 2>{-1, 151}));
+  EXPECT_EQ(silentFrom(log, 300), (std::array<int, 2>{-1, -1}));  // 249 silent cycles are allowed then
+  EXPECT_EQ(silentFrom(agent2d()), (std::array<int, 2>{-1, -1}));
+}
+
+}  // namespace
+}  // namespace pg::reference
