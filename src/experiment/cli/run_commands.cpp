@@ -229,7 +229,8 @@ int table1(const Table1Command& c, std::ostream& log) {
   requirePrograms(c.game);
   const RunFolderLock lock(c.out);
   // Independent runs one after another (each already keeps `jobs` games going); the combined table
-  // after each, so that it can be read while the next seed learns.
+  // after each, so that it can be read while the next seed learns. The last one is the final table.
+  std::vector<fs::path> written;
   for (std::size_t k = 0; k < c.seeds.size(); ++k) {
     const int seed = c.seeds[k];
     Table1Command one = c;
@@ -239,10 +240,9 @@ int table1(const Table1Command& c, std::ostream& log) {
     log << "table1: seed " << seed << " (" << k + 1 << " of " << c.seeds.size() << "), base seed " << one.seed
         << ", in " << one.out.string() << "\n";
     table1Run(one, log, "table1 seed " + std::to_string(seed));
-    writeSeedsReport(c.out, c.seeds, c.checkpoints, log);
+    written = writeSeedsReport(c.out, c.seeds, c.checkpoints, log);
   }
-  for (const auto& file : writeSeedsReport(c.out, c.seeds, c.checkpoints, log))
-    log << "table1: wrote " << file.string() << "\n";
+  for (const auto& file : written) log << "table1: wrote " << file.string() << "\n";
   return 0;
 }
 
