@@ -17,6 +17,7 @@ add_library(experiment
   series/progress.cpp
   series/series_settings.cpp
   series/profile_file.cpp
+  series/server_era.cpp
   series/replay_page.cpp
   series/learning_series.cpp
   series/evaluation_series.cpp

@@ -11,7 +11,10 @@
 // weights file's comment changed; the rest of each file still gave the old digests). It was written
 // again when a player began to say "k" only for a kick that took place, the cycle after its kick
 // counter rose (before: with every kick command, refused ones too): the show records' say counters
-// changed; these games' decision logs, episodes and weights kept their digests.
+// changed; these games' decision logs, episodes and weights kept their digests. It was written again
+// when the experiments began to play in the paper's server era by default (--era rcssserver-13:
+// backward dashes, 4 dash directions, more stamina, drop balls after 200 cycles, the older catch):
+// every game changed. `--era rcssserver-19` plays the server's own defaults, as before.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <zlib.h>

@@ -1,6 +1,7 @@
 #include "experiment/cli/command_line.h"
 
 #include "experiment/series/profile_file.h"
+#include "experiment/series/server_era.h"
 #include "learning/reward_rule.h"
 
 #include <unistd.h>
@@ -64,6 +65,7 @@ struct GameOptionValues {
   bool html = false;
   int attempts = 2;
   std::string profile = kDefaultProfile;
+  std::string era = kDefaultEra;
 };
 
 void addGameOptions(po::options_description& d, GameOptionValues& v) {
@@ -81,7 +83,10 @@ void addGameOptions(po::options_description& d, GameOptionValues& v) {
       ("html", po::bool_switch(&v.html), "write game.html, a replay page (scripts/view.sh), beside each series game's log")
       ("attempts", po::value(&v.attempts), "times a failing game is tried (default 2)")
       ("profile", po::value(&v.profile), "base-team profile of both teams: a name in conf/profiles (uva2003, "
-                                         "passgrad) or a file (default uva2003, the paper's base team)");
+                                         "passgrad) or a file (default uva2003, the paper's base team)")
+      ("era", po::value(&v.era), "server era: a name in conf/server (rcssserver-13, the paper's time, the default; "
+                                 "rcssserver-19, the server's own defaults) or a file; its parameters come before "
+                                 "--server-arg");
 }
 
 GameSettings toSettings(const GameOptionValues& v, const InstallPaths& install) {
@@ -104,6 +109,7 @@ GameSettings toSettings(const GameOptionValues& v, const InstallPaths& install) 
   s.attempts = v.attempts;
   try {
     s.profile = profilePath(v.profile, s.working_dir);
+    s.era = eraPath(v.era, s.working_dir);
   } catch (const std::runtime_error& e) {
     throw ParseFailure{e.what()};
   }

@@ -18,6 +18,7 @@
 #include "experiment/report/run_report.h"
 #include "experiment/results/merge.h"
 #include "experiment/series/profile_file.h"
+#include "experiment/series/server_era.h"
 #include "experiment/results/results_file.h"
 #include "experiment/run/interrupt.h"
 #include "experiment/series/evaluation_series.h"
@@ -57,6 +58,7 @@ void requirePrograms(const GameSettings& game) {
   requireProgram(game.server, "server");
   requireProgram(game.player, "player");
   if (!game.profile.empty()) requireProfile(game.profile);
+  if (!game.era.empty()) eraServerArguments(game.era);  // a bad era file fails here, before any game
 }
 
 PortAllocator makePorts() { return PortAllocator(defaultFirstPort(), 60000); }
@@ -78,7 +80,7 @@ int play(const PlayCommand& c, std::ostream& out, std::ostream& log) {
   spec.half_time = c.game.half_time;
   spec.out_dir = c.out;
   spec.timeout = c.game.timeout;
-  spec.extra_server_args = c.game.server_args;
+  spec.extra_server_args = serverArgumentsOf(c.game);
   PortAllocator ports = makePorts();
   const GameOutcome outcome = playGame(spec, ports, [] { return InterruptFlag::raised(); });
   const FinalScore& s = outcome.score;

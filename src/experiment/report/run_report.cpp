@@ -73,6 +73,19 @@ std::string profileOfRun(const fs::path& run) {
   return "not recorded";
 }
 
+// "era NAME fnv1a64:HEX" of learn_settings.txt, as the sentence of the report.
+std::string eraOfRun(const fs::path& run) {
+  std::istringstream in(readTextFile(run / "learn_settings.txt"));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("era ", 0) != 0) continue;
+    std::istringstream words(line.substr(4));
+    std::string name;
+    words >> name;
+    return name + " (conf/server/" + name + ".conf's parameters on top of the server's defaults)";
+  }
+  return "the server's own defaults (no era recorded)";
+}
+
 }  // namespace
 
 std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>& checkpoints, std::ostream& log) {
@@ -107,6 +120,7 @@ std::vector<fs::path> writeRunReport(const fs::path& run, const std::vector<int>
   md << "# Table 1: evaluation after N learning games\n\n"
      << "Learning games played: " << learned.records.size() << " (" << (run / "learn.csv").string() << ").\n"
      << "Base team of both sides: profile " << profileOfRun(run) << ".\n"
+     << "Server era: " << eraOfRun(run) << ".\n"
      << "Each row: the team with the weights after N learning games and a low temperature against the random-pass "
         "team (N = 0: random-pass against random-pass), sides alternating. W-D-L and goals are the evaluated "
         "team's. The interval is the 95 % Wilson score interval of the win rate; p is the exact one-sided binomial "

@@ -55,7 +55,7 @@ std::string evaluationSettingsText(const EvaluationConfig& config) {
   std::ostringstream settings;
   settings << "weights " << (config.weights ? config.weights->string() : std::string("none")) << "\nseed "
            << config.seed << "\ntemperature " << config.temperature.value_or(0.0) << "\nhalf_time "
-           << config.game.half_time.value_or(0.0) << "\n" << profileSettingsLine(config.game);
+           << config.game.half_time.value_or(0.0) << "\n" << profileSettingsLine(config.game) << eraSettingsLineOf(config.game);
   return settings.str();
 }
 

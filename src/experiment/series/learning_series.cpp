@@ -79,7 +79,7 @@ std::vector<GameRecord> runLearning(const LearningConfig& config, PortAllocator&
   std::ostringstream settings;
   settings << "seed " << config.seed << "\ntemperature " << config.temperature << "\nlearning_rate "
            << config.learning_rate << "\nhalf_time " << config.game.half_time.value_or(0.0) << "\n"
-           << profileSettingsLine(config.game);
+           << profileSettingsLine(config.game) << eraSettingsLineOf(config.game);
   if (!config.reward_baseline.empty()) settings << "reward_baseline " << config.reward_baseline << "\n";
   // Only a reward other than the player's default is written, so that the settings files of runs made
   // before the option existed still match.

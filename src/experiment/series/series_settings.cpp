@@ -6,6 +6,7 @@
 #include "experiment/run/child_process.h"
 #include "experiment/series/profile_file.h"
 #include "experiment/series/replay_page.h"
+#include "experiment/series/server_era.h"
 #include "experiment/util/files.h"
 
 namespace pg::experiment {
@@ -18,6 +19,16 @@ std::uint64_t evaluationSeed(std::uint64_t base, int game) {
 
 std::string profileSettingsLine(const GameSettings& settings) {
   return "profile " + (settings.profile.empty() ? std::string("default") : profileFingerprint(settings.profile)) + "\n";
+}
+
+std::string eraSettingsLineOf(const GameSettings& settings) {
+  return settings.era.empty() ? std::string() : eraSettingsLine(settings.era);
+}
+
+std::vector<std::string> serverArgumentsOf(const GameSettings& settings) {
+  std::vector<std::string> args = settings.era.empty() ? std::vector<std::string>{} : eraServerArguments(settings.era);
+  args.insert(args.end(), settings.server_args.begin(), settings.server_args.end());
+  return args;
 }
 
 GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, const TeamSetup& opponent,
@@ -38,7 +49,7 @@ GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, 
   spec.half_time = settings.half_time;
   spec.out_dir = game_dir;
   spec.timeout = settings.timeout;
-  spec.extra_server_args = settings.server_args;
+  spec.extra_server_args = serverArgumentsOf(settings);
   spec.pacing = settings.pacing;
   // The server gzips the .rcg as it writes it: no pass over 20 MB after the game (tidyGameFolder
   // still gzips a plain .rcg, e.g. from a server without zlib). Level 1: see kSeriesLogCompression.

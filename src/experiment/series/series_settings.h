@@ -18,6 +18,10 @@ struct GameSettings {
   std::filesystem::path working_dir;  // the project root (conf/ is read from there)
   std::optional<double> half_time;
   std::chrono::seconds timeout{0};
+  // The server era (series/server_era.h): its conf file, empty for the server's own defaults. Like the
+  // profile it is read for every game (its parameters come before server_args); the runner checks it
+  // before the first game.
+  std::filesystem::path era;
   std::vector<std::string> server_args;
   std::vector<std::string> player_args;
   // The base-team profile file of both teams (--profile for every player); empty: the player's default.
@@ -49,6 +53,11 @@ std::uint64_t evaluationSeed(std::uint64_t base, int game);
 
 // The settings-file line that pins the profile of a series ("profile PATH fnv1a64:HEX").
 std::string profileSettingsLine(const GameSettings& settings);
+// The era's settings line, or nothing for the server's defaults (so that runs made before the option
+// existed, all of them on the server's defaults, still match).
+std::string eraSettingsLineOf(const GameSettings& settings);
+// The era's parameters followed by server_args: what a game's server gets on top of the runner's own.
+std::vector<std::string> serverArgumentsOf(const GameSettings& settings);
 
 // A spec for one game of a series with the subject team on `subjectSide(game)`.
 GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, const TeamSetup& opponent,
