@@ -5,205 +5,23 @@
 // named by the report job, and the same submit again must play only it.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <algorithm>
-#include <cstdio>
-#include <map>
-#include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "experiment/cluster/workflow.h"
 #include "experiment/util/files.h"
-#include "temp_dir.h"
+#include "fake_settings.h"
+#include "stand_in_slurm.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
 namespace {
 
-struct ProgramRun {
-  int code = -1;
-  std::string output;
-};
-
-ProgramRun runShell(const std::string& command) {
-  ProgramRun run;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return run;
-  char buffer[4096];
-  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) run.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using namespace testing;
 
 // A small table1 on the stand-in programs: 3 learning games, 2 evaluation games at N = 0, 1, 3.
 std::string table1Options(const fs::path& run) {
-  return std::string(" --server ") + EXPERIMENT_FAKE_SERVER + " --player " + EXPERIMENT_FAKE_PLAYER +
-         " --half-time 10 --timeout 20 --games-learn 3 --games-eval 2 --checkpoints 0,1,3 --seed 4 --out " + run.string();
-}
-
-struct SbatchCall {
-  std::string id;
-  std::vector<std::string> args;  // without "sbatch"
-  std::string script;             // the script's text as sbatch got it
-  bool has(const std::string& arg) const { return std::find(args.begin(), args.end(), arg) != args.end(); }
-  std::string valueOf(const std::string& option) const {  // "--dependency=" -> what follows
-    for (const auto& arg : args)
-      if (arg.rfind(option, 0) == 0) return arg.substr(option.size());
-    return "";
-  }
-  std::string key() const {  // from the script name, e.g. ".../scripts/eval-1.sbatch" -> "eval-1"
-    return fs::path(args.back()).stem().string();
-  }
-};
-
-class StandInSlurm {
- public:
-  StandInSlurm() { fs::create_directories(folder()); }
-  fs::path folder() const { return dir_.path() / "slurm"; }
-  fs::path root() const { return dir_.path(); }
-
-  ProgramRun experiment(const std::string& arguments) const {
-    return runShell("cd " + root().string() + " && env STAND_IN_SLURM=" + folder().string() + " PATH=" +
-                    SLURM_STAND_INS + ":$PATH " + EXPERIMENT_BINARY + " " + arguments);
-  }
-  // Every sbatch call so far, in order.
-  std::vector<SbatchCall> calls() const {
-    std::vector<SbatchCall> calls;
-    std::istringstream in(readTextFile(folder() / "sbatch_calls.txt"));
-    for (std::string line; std::getline(in, line);) {
-      SbatchCall call;
-      std::stringstream fields(line);
-      std::getline(fields, call.id, '\t');
-      for (std::string arg; std::getline(fields, arg, '\t');) call.args.push_back(arg);
-      call.script = readTextFile(folder() / ("job_" + call.id + ".sbatch"));
-      calls.push_back(call);
-    }
-    return calls;
-  }
-  void setQueue(const std::string& lines) const { writeFileAtomically(folder() / "queue.txt", lines); }
-
- private:
-  TempDir dir_;
-};
-
-// The task ids of a script's "#SBATCH --array=1-2,5" line.
-std::vector<int> arrayTasks(const std::string& script) {
-  std::smatch m;
-  if (!std::regex_search(script, m, std::regex(R"(#SBATCH --array=([0-9,-]+))"))) return {};
-  std::vector<int> tasks;
-  std::stringstream ranges(m[1].str());
-  for (std::string range; std::getline(ranges, range, ',');) {
-    const auto dash = range.find('-');
-    const int first = std::stoi(range.substr(0, dash));
-    const int last = dash == std::string::npos ? first : std::stoi(range.substr(dash + 1));
-    for (int t = first; t <= last; ++t) tasks.push_back(t);
-  }
-  return tasks;
-}
-
-struct JobOutcome {
-  bool ok = true;
-  std::string output;
-};
-
-// Runs the submitted jobs as Slurm would, one at a time, each when its dependencies allow: afterok
-// needs every task of those jobs to have succeeded (else the job is cancelled, as
-// --kill-on-invalid-dep=yes asks), afterany only that they ended. `skip` ("eval-1:2") names array
-// tasks that are killed before they play.
-std::map<std::string, JobOutcome> runJobs(const StandInSlurm& slurm, const std::vector<SbatchCall>& calls,
-                                          const std::vector<std::string>& skip = {}) {
-  std::map<std::string, JobOutcome> by_id;
-  std::map<std::string, JobOutcome> by_key;
-  for (const auto& call : calls) {
-    JobOutcome outcome;
-    const std::string dependency = call.valueOf("--dependency=");
-    std::stringstream parts(dependency);
-    bool cancelled = false;
-    for (std::string part; std::getline(parts, part, ',');) {
-      std::stringstream ids(part);
-      std::string kind;
-      std::getline(ids, kind, ':');
-      for (std::string id; std::getline(ids, id, ':');) {
-        EXPECT_TRUE(by_id.count(id)) << "job " << call.id << " depends on " << id << ", which was not submitted before it";
-        if (kind == "afterok" && !by_id[id].ok) cancelled = true;
-      }
-    }
-    if (cancelled) {
-      outcome.ok = false;
-      outcome.output = "cancelled: a dependency failed";
-    } else {
-      const std::vector<int> tasks = arrayTasks(call.script);
-      const fs::path script = slurm.folder() / ("job_" + call.id + ".sbatch");  // as sbatch got it
-      for (const int task : tasks.empty() ? std::vector<int>{0} : tasks) {
-        if (std::find(skip.begin(), skip.end(), call.key() + ":" + std::to_string(task)) != skip.end()) {
-          outcome.ok = false;
-          outcome.output += "task " + std::to_string(task) + " killed\n";
-          continue;
-        }
-        const std::string env = "SLURM_JOB_ID=" + call.id + (tasks.empty() ? "" : " SLURM_ARRAY_TASK_ID=" + std::to_string(task));
-        const ProgramRun run = runShell("env " + env + " bash " + script.string());
-        outcome.ok = outcome.ok && run.code == 0;
-        outcome.output += run.output;
-      }
-    }
-    by_id[call.id] = outcome;
-    by_key[call.key()] = outcome;
-  }
-  return by_key;
-}
-
-// The rows of a results file without the wall-clock column, sorted.
-std::string rowsWithoutWallTime(const fs::path& csv) {
-  std::istringstream in(readTextFile(csv));
-  std::vector<std::string> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-    if (cells.size() > 7) cells.erase(cells.begin() + 7);  // wall_seconds
-    std::string row;
-    for (const auto& cell : cells) row += cell + ",";
-    rows.push_back(row);
-  }
-  std::sort(rows.begin(), rows.end());
-  std::string text;
-  for (const auto& row : rows) text += row + "\n";
-  return text;
-}
-
-std::string withoutPath(std::string text, const std::string& path) {
-  for (auto at = text.find(path); at != std::string::npos; at = text.find(path, at)) text.replace(at, path.size(), "RUN");
-  return text;
-}
-
-// What a run folder must hold alike whether a cluster or one machine played it.
-void expectSameRun(const fs::path& local, const fs::path& cluster) {
-  EXPECT_EQ(rowsWithoutWallTime(local / "learn.csv"), rowsWithoutWallTime(cluster / "learn.csv"));
-  for (const int n : {0, 1, 3}) {
-    const fs::path eval = fs::path("eval") / std::to_string(n);
-    EXPECT_NE(readTextFile(cluster / eval / "eval.csv").find("\n2,"), std::string::npos) << n;
-    EXPECT_EQ(rowsWithoutWallTime(local / eval / "eval.csv"), rowsWithoutWallTime(cluster / eval / "eval.csv")) << n;
-    EXPECT_EQ(withoutPath(readTextFile(local / eval / "eval_settings.txt"), local.string()),
-              withoutPath(readTextFile(cluster / eval / "eval_settings.txt"), cluster.string()))
-        << n;
-    for (const int game : {1, 2})
-      EXPECT_TRUE(fs::is_directory(cluster / eval / "games" / ("eval_00" + std::to_string(game)))) << n << " " << game;
-    EXPECT_FALSE(fs::exists(cluster / eval / "tasks")) << n;
-  }
-  for (const int n : {1, 3}) {
-    const fs::path weights = fs::path("checkpoints") / std::to_string(n) / "midfielder_8.weights";
-    EXPECT_EQ(readTextFile(local / weights), readTextFile(cluster / weights)) << n;
-    EXPECT_EQ(readTextFile(local / "eval" / std::to_string(n) / "weights" / "midfielder_8.weights"),
-              readTextFile(cluster / "eval" / std::to_string(n) / "weights" / "midfielder_8.weights"));
-  }
-  EXPECT_EQ(readTextFile(local / "table1.csv"), readTextFile(cluster / "table1.csv"));
-  EXPECT_FALSE(readTextFile(cluster / "table1.csv").empty());
-  EXPECT_EQ(withoutPath(readTextFile(local / "table1.md"), local.string()),
-            withoutPath(readTextFile(cluster / "table1.md"), cluster.string()));
+  return fakeGameOptions() + " --games-learn 3 --games-eval 2 --checkpoints 0,1,3 --seed 4 --out " + run.string();
 }
 
 TEST(SlurmSubmit, ATable1IsALearningJobAnEvaluationArrayPerCheckpointAndAReportAfterAll) {
@@ -285,7 +103,7 @@ TEST(SlurmSubmit, TheJobsPlayTheGamesOfTheSameTable1PlayedLocally) {
   for (const auto& [key, outcome] : outcomes) EXPECT_TRUE(outcome.ok) << key << ":\n" << outcome.output;
   EXPECT_NE(outcomes.at("report").output.find("table1: wrote " + (cluster / "table1.md").string()), std::string::npos)
       << outcomes.at("report").output;
-  expectSameRun(local, cluster);
+  expectSameTable1Run(local, cluster, {0, 1, 3});
 }
 
 TEST(SlurmSubmit, AKilledTaskIsReportedAndTheSameSubmitAgainPlaysOnlyIt) {
@@ -327,7 +145,7 @@ TEST(SlurmSubmit, AKilledTaskIsReportedAndTheSameSubmitAgainPlaysOnlyIt) {
   EXPECT_EQ(second[1].valueOf("--dependency="), "afterany:" + second[0].id);
   outcomes = runJobs(slurm, second);
   for (const auto& [key, outcome] : outcomes) EXPECT_TRUE(outcome.ok) << key << ":\n" << outcome.output;
-  expectSameRun(local, cluster);
+  expectSameTable1Run(local, cluster, {0, 1, 3});
 
   // Everything there: a third submit has only the report to do.
   const ProgramRun third = slurm.experiment(submit);
@@ -341,8 +159,7 @@ TEST(SlurmSubmit, AFailedSbatchStopsTheSubmissionAndSaysWhatToTakeBack) {
   const StandInSlurm slurm;
   const fs::path run = slurm.root() / "run";
   const ProgramRun third_fails =
-      runShell("cd " + slurm.root().string() + " && env STAND_IN_SBATCH_FAIL=3 STAND_IN_SLURM=" + slurm.folder().string() +
-               " PATH=" + SLURM_STAND_INS + ":$PATH " + EXPERIMENT_BINARY + " submit table1" + table1Options(run) + " --slurm");
+      slurm.experiment("submit table1" + table1Options(run) + " --slurm", "STAND_IN_SBATCH_FAIL=3");
   EXPECT_EQ(third_fails.code, 1) << third_fails.output;
   const auto calls = slurm.calls();
   ASSERT_EQ(calls.size(), 2u);
