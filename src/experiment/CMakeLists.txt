@@ -37,10 +37,13 @@ add_library(experiment
   seeds/seeds_report.cpp
   cli/command_line.cpp
   cli/table1_plan.cpp
+  cli/policies_plan.cpp
   cli/run_commands.cpp
   cluster/evaluation_tasks.cpp
   cluster/workflow.cpp
   cluster/table1_workflow.cpp
+  cluster/seeds_workflow.cpp
+  cluster/policies_workflow.cpp
   cluster/program_output.cpp
   cluster/slurm_submit.cpp
 )

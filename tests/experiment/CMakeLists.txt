@@ -20,7 +20,7 @@ target_compile_definitions(experiment_test PRIVATE
 
 # experiment submit against stand-in sbatch and squeue programs (slurm_stand_ins/), no daemons.
 passgrad_add_test(experiment_slurm_test
-  SOURCES slurm_submit_test.cpp
+  SOURCES slurm_submit_test.cpp slurm_seeds_test.cpp slurm_policies_test.cpp
   LIBS experiment)
 add_dependencies(experiment_slurm_test experiment_fake_server experiment_fake_player experiment_main)
 target_compile_definitions(experiment_slurm_test PRIVATE

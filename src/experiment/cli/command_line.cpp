@@ -32,12 +32,12 @@ constexpr CommandUsage kUsages[] = {
     {"table1", "usage: experiment table1 --out runs/NAME [--games-learn 50] [--games-eval 30] [--jobs J] "
                "[--checkpoints 0,5,10,30,50] [--reward RULE] [--seeds 1,2,3]"},
     {"policies", "usage: experiment policies --out DIR [--policy NAME=w1,w2,w3,w4,w5]... [--from RUN/checkpoints/N]... "
-                 "[--games 30] [--jobs J] [--profile P]"},
+                 "[--games 30] [--jobs J] [--profile P] [--part evaluation|report]"},
     {"ablation", "usage: experiment ablation --out runs/NAME [--profile uva2003] [--against passgrad] "
                  "[--games-learn 10] [--games-eval 30] [--checkpoint 10] [--jobs J]"},
     {"report", "usage: experiment report --out runs/NAME [--checkpoints 0,5,10,30,50] [--seeds 1,2,3]"},
     {"merge", "usage: experiment merge --out FILE [--side-column evaluated_side|learning_side] RESULT.csv..."},
-    {"submit", "usage: experiment submit table1 [table1 options] --slurm [--partition P] [--sbatch-arg A]... "
+    {"submit", "usage: experiment submit table1|policies [their options] --slurm [--partition P] [--sbatch-arg A]... "
                "[--dry-run]"},
 };
 
@@ -314,7 +314,9 @@ Command parseTable1(const std::vector<std::string>& args, const InstallPaths& in
       ("eval-game", po::value(&c.part_game), "--part evaluation: the game")
       ("reward", po::value(&c.reward), kRewardHelp)
       ("seeds", po::value(&seeds), "independent learning runs, e.g. 1,2,3: one table1 per seed in OUT/seed_S "
-                                   "and a combined table (seeds.md, seeds.csv, fig3_seeds.png); replaces --seed");
+                                   "and a combined table (seeds.md, seeds.csv, fig3_seeds.png); replaces --seed")
+      ("part-seed", po::value(&c.part_seed), "--seeds with --part: the seed whose part it is (--part report "
+                                             "without it: the combined table, once every seed is complete)");
   addGameOptions(d, game);
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("table1", d)};
   const auto vm = parse(args, d);
@@ -350,27 +352,38 @@ Command parseTable1(const std::vector<std::string>& args, const InstallPaths& in
   } else if (vm.count("eval-n") || vm.count("eval-game")) {
     throw ParseFailure{"--eval-n and --eval-game go with --part evaluation"};
   }
-  if (!c.seeds.empty() && c.part != Table1Part::Whole) throw ParseFailure{"--seeds and --part go separately: a part is one seed's"};
+  if (vm.count("part-seed")) {
+    if (c.seeds.empty() || c.part == Table1Part::Whole) throw ParseFailure{"--part-seed goes with --seeds and --part"};
+    if (std::find(c.seeds.begin(), c.seeds.end(), c.part_seed) == c.seeds.end())
+      throw ParseFailure{"--part-seed must be one of --seeds"};
+  } else if (!c.seeds.empty() && (c.part == Table1Part::Learning || c.part == Table1Part::Evaluation)) {
+    throw ParseFailure{"--seeds with --part learning or evaluation needs --part-seed S: a part is one seed's"};
+  }
   return c;
 }
+
+Command parsePolicies(const std::vector<std::string>& args, const InstallPaths& install);
 
 // `submit EXPERIMENT [its options] --slurm [--partition P] [--sbatch-arg A]... [--dry-run]`: the submit
 // options are taken out wherever they stand, the rest is the experiment's own command line.
 Command parseSubmit(const std::vector<std::string>& args, const InstallPaths& install) {
   if (args.empty() || args.front() == "--help" || args.front() == "-h")
     return HelpText{usageOf("submit") + "\n\n"
-                    "Submits the experiment as Slurm jobs and returns: one learning job, one evaluation job array per\n"
-                    "checkpoint (a game per task; N > 0 after the learning job succeeded), and a report job after all\n"
-                    "of them, which writes table1.md / table1.csv and the figures, or fails naming what is missing.\n"
-                    "Submitted again, it submits only what is missing. The jobs, scripts and logs: RUN/slurm/.\n\n"
+                    "Submits the experiment as Slurm jobs and returns. table1: one learning job, one evaluation job array\n"
+                    "per checkpoint (a game per task; N > 0 after the learning job succeeded), and a report job after all\n"
+                    "of them, which writes table1.md / table1.csv and the figures, or fails naming what is missing; with\n"
+                    "--seeds that for every seed (OUT/seed_S), then a job writing seeds.md / seeds.csv / fig3_seeds.png.\n"
+                    "policies: one job array, a game per task (policy x game), and a report job writing policies.md /\n"
+                    "policies.csv. Submitted again, it submits only what is missing. Scripts, job ids, logs: OUT/slurm/.\n\n"
                     "  --slurm             submit to Slurm (sbatch and squeue from PATH; the only scheduler so far)\n"
                     "  --partition P       the partition of every job\n"
                     "  --sbatch-arg A      one more sbatch option for every job, e.g. --sbatch-arg=--time=02:00:00\n"
                     "  --dry-run           write the job scripts and print the sbatch calls, submit nothing\n"};
   const std::string experiment = args.front();
-  if (experiment != "table1")
-    throw ParseFailure{"submit takes table1 (policies and seeds come with their own commands)"};
+  if (experiment != "table1" && experiment != "policies")
+    throw ParseFailure{"submit takes table1 (also with --seeds) or policies"};
   SubmitCommand c;
+  c.experiment = experiment;
   bool slurm = false;
   const auto value = [&](std::size_t& i, const std::string& option) -> std::string {
     const std::string& arg = args[i];
@@ -388,15 +401,17 @@ Command parseSubmit(const std::vector<std::string>& args, const InstallPaths& in
     else if (arg == "--dry-run") c.slurm.dry_run = true;
     else if (is(arg, "--partition")) c.slurm.partition = value(i, "--partition");
     else if (is(arg, "--sbatch-arg")) c.slurm.sbatch_args.push_back(value(i, "--sbatch-arg"));
-    else if (is(arg, "--part") || is(arg, "--eval-n") || is(arg, "--eval-game"))
+    else if (is(arg, "--part") || is(arg, "--eval-n") || is(arg, "--eval-game") || is(arg, "--part-seed") ||
+             is(arg, "--eval-policy") || is(arg, "--eval-task"))
       throw ParseFailure{arg + " is for the jobs that submit makes, not for submit"};
-    else c.table1_args.push_back(arg);
+    else c.experiment_args.push_back(arg);
   }
   if (!slurm) throw ParseFailure{"submit needs --slurm (the only scheduler so far)"};
-  Command parsed = parseTable1(c.table1_args, install);
+  Command parsed = experiment == "table1" ? parseTable1(c.experiment_args, install)
+                                          : parsePolicies(c.experiment_args, install);
   if (auto* help = std::get_if<HelpText>(&parsed)) return *help;
-  c.table1 = std::get<Table1Command>(parsed);
-  if (!c.table1.seeds.empty()) throw ParseFailure{"submit takes one seed (--seed) for now; submit each seed's table1 into OUT/seed_S"};
+  if (experiment == "table1") c.table1 = std::get<Table1Command>(parsed);
+  else c.policies = std::get<PoliciesCommand>(parsed);
   c.program = install.bin_dir / "experiment";
   c.working_dir = fs::current_path();
   return c;
@@ -442,7 +457,8 @@ Command parseAblation(const std::vector<std::string>& args, const InstallPaths& 
 Command parsePolicies(const std::vector<std::string>& args, const InstallPaths& install) {
   GameOptionValues game;
   PoliciesCommand c;
-  std::string out;
+  std::string out, part;
+  int task = 0;
   std::vector<std::string> policies, from;
   double temperature = 0.0;
   po::options_description d("policies options");
@@ -456,10 +472,17 @@ Command parsePolicies(const std::vector<std::string>& args, const InstallPaths& 
       ("jobs", po::value(&c.jobs)->default_value(defaultTable1Jobs()), "games played at the same time (default 2, "
                                                                        "1 on a one-core machine)")
       ("seed", po::value(&c.seed)->default_value(1), "base seed (game k gets seed + 100000 + k, for every policy)")
-      ("temperature", po::value(&temperature), "greedy temperature (default: the player's, 0.01)");
+      ("temperature", po::value(&temperature), "greedy temperature (default: the player's, 0.01)")
+      ("part", po::value(&part), "one piece only, as the jobs of `experiment submit` run it: evaluation (one game, "
+                                 "in policies/NAME/tasks/) or report (collects the tasks; fails naming what is "
+                                 "missing, else writes policies.md and policies.csv)")
+      ("eval-policy", po::value(&c.part_policy), "--part evaluation: the policy's name ...")
+      ("eval-game", po::value(&c.part_game), "... and the game")
+      ("eval-task", po::value(&task), "--part evaluation: the task of submit's job array instead, "
+                                      "(P - 1) * games + K for game K of the P-th policy (random is the first)");
   addGameOptions(d, game);
   if (std::find(args.begin(), args.end(), "--help") != args.end()) return HelpText{helpOf("policies", d)};
-  parse(args, d);
+  const auto vm = parse(args, d);
   c.game = toSettings(game, install);
   c.out = absolute(out);
   requirePositive(c.games, "--games");
@@ -473,6 +496,25 @@ Command parsePolicies(const std::vector<std::string>& args, const InstallPaths& 
     c.policies = policySet(std::move(given), std::move(checkpoints));
   } catch (const std::invalid_argument& e) {
     throw ParseFailure{e.what()};
+  }
+  if (part == "evaluation") c.part = PoliciesPart::Evaluation;
+  else if (part == "report") c.part = PoliciesPart::Report;
+  else if (!part.empty()) throw ParseFailure{"--part must be evaluation or report"};
+  const bool by_name = vm.count("eval-policy") || vm.count("eval-game");
+  if (c.part != PoliciesPart::Evaluation) {
+    if (by_name || vm.count("eval-task")) throw ParseFailure{"--eval-policy, --eval-game and --eval-task go with --part evaluation"};
+  } else if (vm.count("eval-task")) {
+    if (by_name) throw ParseFailure{"--eval-task stands for --eval-policy and --eval-game: give one or the other"};
+    const int tasks = static_cast<int>(c.policies.size()) * c.games;
+    if (task < 1 || task > tasks) throw ParseFailure{"--eval-task must lie in 1.." + std::to_string(tasks)};
+    c.part_policy = c.policies[static_cast<std::size_t>((task - 1) / c.games)].name;
+    c.part_game = (task - 1) % c.games + 1;
+  } else {
+    if (!vm.count("eval-policy") || !vm.count("eval-game"))
+      throw ParseFailure{"--part evaluation needs --eval-policy NAME and --eval-game K (or --eval-task T)"};
+    if (std::none_of(c.policies.begin(), c.policies.end(), [&](const PolicySpec& p) { return p.name == c.part_policy; }))
+      throw ParseFailure{"--eval-policy must name one of the map's policies"};
+    if (c.part_game < 1 || c.part_game > c.games) throw ParseFailure{"--eval-game must lie in 1..--games"};
   }
   return c;
 }

@@ -66,7 +66,13 @@ struct Table1Command {
   // --seeds: independent learning runs, one table1 each in OUT/seed_S, and the combined table; empty:
   // the one run of --seed in OUT.
   std::vector<int> seeds;
+  // --seeds with a --part: the seed whose part it is (--part-seed S); 0 with --part report: the
+  // combined table over every seed.
+  int part_seed = 0;
 };
+
+// One piece of a policy map, as a cluster job runs it; Whole: all of it, here.
+enum class PoliciesPart { Whole, Evaluation, Report };
 
 struct PoliciesCommand {
   GameSettings game;
@@ -76,7 +82,14 @@ struct PoliciesCommand {
   int jobs = 1;
   std::uint64_t seed = 1;
   std::optional<double> temperature;
+  PoliciesPart part = PoliciesPart::Whole;
+  std::string part_policy;  // Evaluation: the policy ...
+  int part_game = 0;        // ... and the game of its series
 };
+
+// Task T of the policy map's job array is game K of the P-th policy (policySet() order, from 1):
+// T = (P - 1) * games + K.
+inline int policyTask(int policy_index, int game, int games) { return (policy_index - 1) * games + game; }
 
 struct AblationCommand {
   GameSettings game;  // game.profile: the profile under study
@@ -111,10 +124,12 @@ struct SlurmOptions {
   bool dry_run = false;                 // write the scripts and print the sbatch calls, submit nothing
 };
 
-// `experiment submit table1 ... --slurm`: the experiment as a workflow of Slurm jobs.
+// `experiment submit table1|policies ... --slurm`: the experiment as a workflow of Slurm jobs.
 struct SubmitCommand {
+  std::string experiment;                    // "table1" or "policies": which of the two below
   Table1Command table1;
-  std::vector<std::string> table1_args;  // as given (less the submit options): every job runs them
+  PoliciesCommand policies;
+  std::vector<std::string> experiment_args;  // as given (less the submit options): every job runs them
   SlurmOptions slurm;
   std::filesystem::path program;         // this experiment program: the jobs run it by this path
   std::filesystem::path working_dir;     // the folder submit ran in: the jobs start there

@@ -8,11 +8,15 @@
 #include <iostream>
 
 #include "experiment/ablation/ablation_run.h"
+#include "experiment/cli/policies_plan.h"
 #include "experiment/cli/table1_plan.h"
 #include "experiment/cluster/evaluation_tasks.h"
+#include "experiment/cluster/policies_workflow.h"
+#include "experiment/cluster/seeds_workflow.h"
 #include "experiment/cluster/slurm_submit.h"
 #include "experiment/cluster/table1_workflow.h"
 #include "experiment/policies/policy_map.h"
+#include "experiment/policies/policy_map_report.h"
 #include "experiment/seeds/seed_runs.h"
 #include "experiment/seeds/seeds_report.h"
 #include "experiment/report/run_report.h"
@@ -162,24 +166,17 @@ void collectTasks(const Table1Plan& plan, std::ostream& log) {
   }
 }
 
-// "2, 3, 5-7"
-std::string gameList(const std::vector<int>& games) {
-  std::string list = arraySpec(games);
-  for (std::size_t at = list.find(','); at != std::string::npos; at = list.find(',', at + 2)) list.insert(at + 1, " ");
-  return list;
-}
+// Where the report of a run names the logs of its missing games: the jobs of RUN/slurm, or, for a
+// seed of `table1 --seeds`, the jobs "seedS-..." of OUT/slurm.
+struct JobLogs {
+  fs::path folder;
+  std::string prefix;
+};
 
 // --part report: what the cluster jobs left, collected; the report only when nothing is missing.
-int table1Report(const Table1Command& c, const Table1Plan& plan, std::ostream& log) {
+int table1Report(const Table1Command& c, const Table1Plan& plan, const JobLogs& logs, std::ostream& log) {
   collectTasks(plan, log);
-  std::vector<std::string> missing;
-  const fs::path logs = c.out / "slurm" / "logs";
-  if (const auto games = missingLearningGames(plan.learning); !games.empty())
-    missing.push_back("learning games " + gameList(games) + " (" + (logs / "learning-*.out").string() + ")");
-  for (const auto& planned : plan.evaluations)
-    if (const auto games = missingEvaluationGames(planned.evaluation); !games.empty())
-      missing.push_back("N = " + std::to_string(planned.n) + ": evaluation games " + gameList(games) + " (" +
-                        (logs / ("eval-" + std::to_string(planned.n) + "-*_K.out")).string() + ", K the game)");
+  const auto missing = missingTable1Games(plan, logs.folder, logs.prefix);
   if (!missing.empty()) {
     log << "table1: " << c.out.string() << " is not complete, so no report was written; missing:\n";
     for (const auto& line : missing) log << "  " << line << "\n";
@@ -191,7 +188,7 @@ int table1Report(const Table1Command& c, const Table1Plan& plan, std::ostream& l
 }
 
 // One table1 run, the whole of it or one --part: `c` names its folder and base seed.
-int table1Run(const Table1Command& c, std::ostream& log, const std::string& heading) {
+int table1Run(const Table1Command& c, std::ostream& log, const std::string& heading, const JobLogs& logs) {
   if (c.part != Table1Part::Report) requirePrograms(c.game);
   Table1Plan plan = table1Plan(c);
   PortAllocator ports = makePorts();
@@ -214,7 +211,7 @@ int table1Run(const Table1Command& c, std::ostream& log, const std::string& head
       runLearning(plan.learning, ports, log);
       return 0;
     case Table1Part::Report:
-      return table1Report(c, plan, log);
+      return table1Report(c, plan, logs, log);
     default:
       break;
   }
@@ -224,8 +221,39 @@ int table1Run(const Table1Command& c, std::ostream& log, const std::string& head
   return 0;
 }
 
+// --seeds --part report without --part-seed: the combined table, once every seed's run is complete.
+int seedsReport(const Table1Command& c, std::ostream& log) {
+  const RunFolderLock lock(c.out);
+  std::vector<std::string> missing;
+  for (const int seed : c.seeds) {
+    const Table1Plan plan = table1Plan(seedCommand(c, seed));
+    collectTasks(plan, log);
+    for (const auto& line : missingTable1Games(plan, c.out / "slurm" / "logs", seedJobPrefix(seed)))
+      missing.push_back("seed " + std::to_string(seed) + ", " + line);
+  }
+  if (!missing.empty()) {
+    log << "table1: " << c.out.string() << " is not complete, so no combined table was written; missing:\n";
+    for (const auto& line : missing) log << "  " << line << "\n";
+    log << "table1: submit the same command again to play only these (or run the same table1 --seeds here)\n";
+    return 1;
+  }
+  for (const int seed : c.seeds) {  // a seed whose own report job failed for another reason
+    const Table1Command one = seedCommand(c, seed);
+    if (!fs::exists(one.out / "table1.md"))
+      for (const auto& file : writeRunReport(one.out, one.checkpoints, log)) log << "table1: wrote " << file.string() << "\n";
+  }
+  for (const auto& file : writeSeedsReport(c.out, c.seeds, c.checkpoints, log))
+    log << "table1: wrote " << file.string() << "\n";
+  return 0;
+}
+
 int table1(const Table1Command& c, std::ostream& log) {
-  if (c.seeds.empty()) return table1Run(c, log, "table1");
+  if (c.seeds.empty()) return table1Run(c, log, "table1", JobLogs{c.out / "slurm" / "logs", ""});
+  if (c.part != Table1Part::Whole) {
+    if (c.part_seed == 0) return seedsReport(c, log);
+    return table1Run(seedCommand(c, c.part_seed), log, "table1 seed " + std::to_string(c.part_seed),
+                     JobLogs{c.out / "slurm" / "logs", seedJobPrefix(c.part_seed)});
+  }
   requirePrograms(c.game);
   const RunFolderLock lock(c.out);
   // Independent runs one after another (each already keeps `jobs` games going); the combined table
@@ -233,39 +261,77 @@ int table1(const Table1Command& c, std::ostream& log) {
   std::vector<fs::path> written;
   for (std::size_t k = 0; k < c.seeds.size(); ++k) {
     const int seed = c.seeds[k];
-    Table1Command one = c;
-    one.seeds.clear();
-    one.out = seedFolder(c.out, seed);
-    one.seed = seedBase(seed);
+    const Table1Command one = seedCommand(c, seed);
     log << "table1: seed " << seed << " (" << k + 1 << " of " << c.seeds.size() << "), base seed " << one.seed
         << ", in " << one.out.string() << "\n";
-    table1Run(one, log, "table1 seed " + std::to_string(seed));
+    table1Run(one, log, "table1 seed " + std::to_string(seed), JobLogs{});
     written = writeSeedsReport(c.out, c.seeds, c.checkpoints, log);
   }
   for (const auto& file : written) log << "table1: wrote " << file.string() << "\n";
   return 0;
 }
 
+// --part evaluation: one game of one policy, as a one-game series of its own.
+int policyGame(const PolicyMapConfig& config, const PoliciesCommand& c, std::ostream& log) {
+  const auto policy = std::find_if(config.policies.begin(), config.policies.end(),
+                                   [&](const PolicySpec& p) { return p.name == c.part_policy; });
+  const EvaluationConfig series = policyEvaluation(config, *policy);
+  const EvaluationConfig task = evaluationTask(series, c.part_game);
+  const RunFolderLock lock(task.out);
+  if (evaluationTaskFinished(series, c.part_game) ||
+      hasGame(loadResults(evaluationResults(series.out), evaluationCsvHeader()), c.part_game)) {
+    log << "policies: game " << c.part_game << " of " << c.part_policy << " is already played\n";
+    return 0;
+  }
+  log << "policies: " << c.part_policy << " (" << describePolicy(*policy) << "), game " << c.part_game << " of "
+      << config.games << "\n";
+  PortAllocator ports = makePorts();
+  runEvaluation(task, ports, log);
+  return 0;
+}
+
+// --part report: the tasks collected; policies.md and policies.csv only when no game is missing.
+int policiesReport(const PolicyMapConfig& config, std::ostream& log) {
+  for (const PolicySpec& policy : config.policies) {
+    const auto moved = collectEvaluationTasks(policyEvaluation(config, policy));
+    if (!moved.empty()) log << "policies: " << moved.size() << " games of " << policy.name << " collected\n";
+  }
+  const auto missing = missingPolicyMapGames(config, config.out / "slurm" / "logs");
+  if (!missing.empty()) {
+    log << "policies: " << config.out.string() << " is not complete, so no report was written; missing:\n";
+    for (const auto& line : missing) log << "  " << line << "\n";
+    log << "policies: submit the same command again to play only these (or run the same policies here)\n";
+    return 1;
+  }
+  for (const auto& file : writePolicyMapReport(config.out, config.policies))
+    log << "policies: wrote " << file.string() << "\n";
+  return 0;
+}
+
 int policies(const PoliciesCommand& c, std::ostream& log) {
-  requirePrograms(c.game);
+  const PolicyMapConfig config = policyMapConfig(c);
+  if (c.part == PoliciesPart::Evaluation) {
+    requirePrograms(c.game);
+    return policyGame(config, c, log);
+  }
   const RunFolderLock lock(c.out);
-  PolicyMapConfig config;
-  config.out = c.out;
-  config.policies = c.policies;
-  config.games = c.games;
-  config.jobs = c.jobs;
-  config.seed = c.seed;
-  config.temperature = c.temperature;
-  config.game = c.game;
+  if (c.part == PoliciesPart::Report) return policiesReport(config, log);
+  requirePrograms(c.game);
   PortAllocator ports = makePorts();
   for (const auto& file : runPolicyMap(config, ports, log)) log << "policies: wrote " << file.string() << "\n";
   return 0;
 }
 
 int submit(const SubmitCommand& c, std::ostream& out, std::ostream& log) {
+  const JobLaunch launch{c.program, c.working_dir};
+  if (c.experiment == "policies") {
+    if (!c.slurm.dry_run) requirePrograms(c.policies.game);
+    return submitWorkflow(policiesWorkflow(policyMapConfig(c.policies), c.experiment_args), c.slurm, launch, out, log);
+  }
   if (!c.slurm.dry_run) requirePrograms(c.table1.game);
-  const Table1Plan plan = table1Plan(c.table1);
-  return submitWorkflow(table1Workflow(plan, c.table1_args), c.slurm, JobLaunch{c.program, c.working_dir}, out, log);
+  if (!c.table1.seeds.empty())
+    return submitWorkflow(seedsWorkflow(c.table1, c.experiment_args), c.slurm, launch, out, log);
+  return submitWorkflow(table1Workflow(table1Plan(c.table1), c.experiment_args), c.slurm, launch, out, log);
 }
 
 int ablation(const AblationCommand& c, std::ostream& log) {

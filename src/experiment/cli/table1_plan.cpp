@@ -4,6 +4,7 @@
 
 #include "experiment/report/run_report.h"
 #include "experiment/results/results_file.h"
+#include "experiment/seeds/seed_runs.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
@@ -38,6 +39,15 @@ Table1Plan table1Plan(const Table1Command& c) {
     plan.evaluations.push_back({n, e});
   }
   return plan;
+}
+
+Table1Command seedCommand(const Table1Command& c, int seed) {
+  Table1Command one = c;
+  one.seeds.clear();
+  one.part_seed = 0;
+  one.out = seedFolder(c.out, seed);
+  one.seed = seedBase(seed);
+  return one;
 }
 
 std::vector<int> missingLearningGames(const LearningConfig& learning) {

@@ -16,6 +16,11 @@ struct Table1Plan {
 
 Table1Plan table1Plan(const Table1Command& c);
 
+// Seed S of a `table1 --seeds` command as the one-seed table1 it runs: OUT/seed_S, base seed
+// seedBase(S) (seeds/seed_runs.h), the rest unchanged. The local run and the cluster jobs of a seed
+// both play from this, so that they play the same games.
+Table1Command seedCommand(const Table1Command& c, int seed);
+
 // Learning games 1..G without a row in learn.csv, in order.
 std::vector<int> missingLearningGames(const LearningConfig& learning);
 

@@ -59,4 +59,23 @@ Workflow table1Workflow(const Table1Plan& plan, const std::vector<std::string>& 
   return workflow;
 }
 
+std::string gameList(const std::vector<int>& games) {
+  std::string list = arraySpec(games);
+  for (std::size_t at = list.find(','); at != std::string::npos; at = list.find(',', at + 2)) list.insert(at + 1, " ");
+  return list;
+}
+
+std::vector<std::string> missingTable1Games(const Table1Plan& plan, const std::filesystem::path& logs,
+                                            const std::string& prefix) {
+  std::vector<std::string> missing;
+  if (const auto games = missingLearningGames(plan.learning); !games.empty())
+    missing.push_back("learning games " + gameList(games) + " (" + (logs / (prefix + "learning-*.out")).string() + ")");
+  for (const auto& planned : plan.evaluations)
+    if (const auto games = missingEvaluationGames(planned.evaluation); !games.empty())
+      missing.push_back("N = " + std::to_string(planned.n) + ": evaluation games " + gameList(games) + " (" +
+                        (logs / (prefix + "eval-" + std::to_string(planned.n) + "-*_K.out")).string() +
+                        ", K the game)");
+  return missing;
+}
+
 }  // namespace pg::experiment

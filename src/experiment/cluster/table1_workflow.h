@@ -29,4 +29,13 @@ std::vector<std::string> appendTable1Jobs(Workflow& workflow, const Table1Plan& 
 // The whole workflow of one table1 run; its folder is RUN/slurm.
 Workflow table1Workflow(const Table1Plan& plan, const std::vector<std::string>& table1_args);
 
+// What a report job names when games are missing, one line per series ("learning games 2, 3 (LOG)",
+// "N = 10: evaluation games 7 (LOG)"), LOG the output files in `logs` of the jobs keyed `prefix`...;
+// empty when nothing is missing. Finished tasks count as played (collect them first to use them).
+std::vector<std::string> missingTable1Games(const Table1Plan& plan, const std::filesystem::path& logs,
+                                            const std::string& prefix);
+
+// "2, 3, 5-7"
+std::string gameList(const std::vector<int>& games);
+
 }  // namespace pg::experiment

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "experiment/cluster/evaluation_tasks.h"
 #include "experiment/policies/policy_map_report.h"
 #include "experiment/util/files.h"
 
@@ -57,7 +58,13 @@ EvaluationConfig policyEvaluation(const PolicyMapConfig& config, const PolicySpe
 std::vector<fs::path> runPolicyMap(const PolicyMapConfig& config, PortAllocator& ports, std::ostream& log) {
   fs::create_directories(config.out);
   std::vector<EvaluationConfig> series;
-  for (const PolicySpec& policy : config.policies) series.push_back(policyEvaluation(config, policy));
+  for (const PolicySpec& policy : config.policies) {
+    series.push_back(policyEvaluation(config, policy));
+    // Games a cluster played count here too (experiment submit policies), so a map can be finished here.
+    if (const auto moved = collectEvaluationTasks(series.back()); !moved.empty())
+      log << "policies: " << moved.size() << " games of " << policy.name << " collected from "
+          << (series.back().out / "tasks").string() << "\n";
+  }
   std::string failed;
   for (std::size_t k = 0; k < series.size(); ++k) {
     log << "policies: policy " << k + 1 << " of " << series.size() << " (" << config.policies[k].name << ", "

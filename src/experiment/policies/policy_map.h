@@ -36,7 +36,7 @@ std::filesystem::path policyFolder(const std::filesystem::path& out, const std::
 // and pins what the policy is in DIR/policies/NAME/policy.txt (a change is an error).
 EvaluationConfig policyEvaluation(const PolicyMapConfig& config, const PolicySpec& policy);
 
-// Plays what is missing, policy after policy, then writes policies.md and policies.csv (also after
+// Collects the games cluster tasks played (cluster/evaluation_tasks.h), plays what is missing, policy after policy, then writes policies.md and policies.csv (also after
 // every policy, so the map can be read as it grows). Returns the files written.
 std::vector<std::filesystem::path> runPolicyMap(const PolicyMapConfig& config, PortAllocator& ports,
                                                 std::ostream& log);

@@ -111,7 +111,11 @@ void writePolicyWeights(const fs::path& dir, const PolicyWeights& w) {
     learning::WeightsRecord record;
     record.unum = unum;
     std::copy(w.begin(), w.end(), record.weights.begin());
-    learning::saveWeights(learning::weightsPath(dir, unum), record);
+    // A file that already holds w is left alone: the cluster tasks of one policy start at once and
+    // all call this, and two writers renaming the same temporary file would fail.
+    const fs::path file = learning::weightsPath(dir, unum);
+    if (fs::exists(file) && readTextFile(file) == learning::formatWeights(record)) continue;
+    learning::saveWeights(file, record);
   }
 }
 
