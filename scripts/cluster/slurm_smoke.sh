@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
-# The cluster workflow on a real Slurm: starts the one-node cluster of local_slurm.sh, submits a small
-# table1 for two seeds (2 learning games, 2 evaluation games at N = 0 and N = 2, 60 s halves), waits
-# for the jobs, and compares each seed's run with the same table1 played here by `experiment table1`
-# (compare_runs.py: rows sorted, wall times aside; the games' logs, decisions, weights and the report).
-# Then once more for seed 1 with one evaluation task killed (scancel) while it plays: the report job
-# must fail naming that game, and a second submit of the same command must play only it and give the
-# same run again. And a workflow whose learning job fails: the report job must still run and name
-# every game. Stops the cluster at the end if it started it. Prints `identical` or the first
-# difference; exits 0 only when every comparison was identical.
-#
-# table1 on this branch takes one seed (--seed), so the seeds are one table1 run each
-# (OUT/slurm/seed_S), each its own workflow; `table1 --seeds` (issue 23) will make them one.
+# The cluster workflow on a real Slurm: starts the one-node cluster of local_slurm.sh, then
+#  1. plays here a small `table1 --seeds 1,2` (2 learning games, 2 evaluation games at N = 0 and N = 2,
+#     60 s halves) and a small policy map (`experiment policies`, random and u4, 2 games each, 60 s
+#     halves);
+#  2. submits the same two with `experiment submit ... --slurm` at once, waits for the jobs, and compares
+#     each with its local run (compare_runs.py: rows sorted, wall times aside; the reports and seeds.md /
+#     policies.md, the games' logs, decisions, weights and figures);
+#  3. submits the seeds table1 once more, cancels one evaluation task of seed 1 (scancel) while it plays:
+#     seed 1's report job and the combined seeds job must fail naming that game, and a second submit of
+#     the same command must play only it (and the reports) and give the local run again;
+#  4. submits a table1 whose learning job fails (player /bin/false): the report job must still run and
+#     name every game.
+# Stops the cluster at the end if it started it. Prints `identical` or the first difference; exits 0
+# only when every comparison was identical.
 #
 # Usage: scripts/cluster/slurm_smoke.sh [--out DIR]   (default runs/slurm_smoke, emptied first)
 set -euo pipefail
@@ -27,9 +29,9 @@ experiment=$root/build/bin/experiment
 [ -x "$experiment" ] || { echo "slurm_smoke: build first (scripts/setup.sh)" >&2; exit 1; }
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
-rm -rf "${out:?}"/local "${out:?}"/slurm "${out:?}"/kill
-seeds=(1 2)
-table1_options=(--games-learn 2 --games-eval 2 --checkpoints 0,2 --half-time 60)
+rm -rf "${out:?}"/local "${out:?}"/slurm "${out:?}"/kill "${out:?}"/*.log
+table1_options=(--seeds 1,2 --games-learn 2 --games-eval 2 --checkpoints 0,2 --half-time 60)
+policies_options=(--policy u4=0,0,0,1,0 --games 2 --half-time 60)
 cluster=$root/scripts/cluster/local_slurm.sh
 compare=$root/scripts/cluster/compare_runs.py
 
@@ -59,8 +61,9 @@ wait_for_jobs() {
   done
 }
 
-submit() {  # run seed
-  "$experiment" submit table1 --out "$1" --seed "$2" "${table1_options[@]}" --slurm
+# The keys a submission made (the n-th "# submitted" block of jobs.txt), e.g. "seed1-eval-2 array=1;..."
+submitted_keys() {  # run n
+  awk -v n="$2" '/^# submitted/ {k++} k == n && !/^#/ {print $2, $3}' "$1/slurm/jobs.txt" | paste -sd ';' -
 }
 
 failures=0
@@ -70,30 +73,31 @@ compare_runs() {  # local cluster label
   say "$3: $verdict"
 }
 
-# 1. The runs on this machine (table1's default --jobs: two games at a time on two cores).
+# 1. The runs on this machine (the default --jobs: two games at a time on two cores).
 t=$(now)
-for s in "${seeds[@]}"; do
-  "$experiment" table1 --out "$out/local/seed_$s" --seed "$s" "${table1_options[@]}" > "$out/local-seed_$s.log" 2>&1 \
-    || { cat "$out/local-seed_$s.log"; exit 1; }
-done
-local_seconds=$(seconds_since "$t")
-say "local table1s (seeds ${seeds[*]}): $local_seconds s"
+"$experiment" table1 --out "$out/local/table1" "${table1_options[@]}" > "$out/local-table1.log" 2>&1 \
+  || { cat "$out/local-table1.log"; exit 1; }
+table1_seconds=$(seconds_since "$t")
+t=$(now)
+"$experiment" policies --out "$out/local/policies" "${policies_options[@]}" > "$out/local-policies.log" 2>&1 \
+  || { cat "$out/local-policies.log"; exit 1; }
+policies_seconds=$(seconds_since "$t")
+say "local: table1 --seeds 1,2 (12 games) $table1_seconds s, policies (4 games) $policies_seconds s"
 
-# 2. The same on the cluster: every seed's workflow submitted at once, then waited for.
+# 2. The same on the cluster, both submitted at once, then waited for.
 t=$(now)
-for s in "${seeds[@]}"; do submit "$out/slurm/seed_$s" "$s"; done
-wait_for_jobs "${seeds[@]/#/$out/slurm/seed_}"
-slurm_seconds=$(seconds_since "$t")
-say "Slurm workflows (seeds ${seeds[*]}), submit to last job: $slurm_seconds s"
-for s in "${seeds[@]}"; do
-  compare_runs "$out/local/seed_$s" "$out/slurm/seed_$s" "seed $s, Slurm against local"
-done
+"$experiment" submit table1 --out "$out/slurm/table1" "${table1_options[@]}" --slurm
+"$experiment" submit policies --out "$out/slurm/policies" "${policies_options[@]}" --slurm
+wait_for_jobs "$out/slurm/table1" "$out/slurm/policies"
+say "Slurm: both workflows, first submit to last job: $(seconds_since "$t") s"
+compare_runs "$out/local/table1" "$out/slurm/table1" "table1 --seeds 1,2, Slurm against local"
+compare_runs "$out/local/policies" "$out/slurm/policies" "policies, Slurm against local"
 
 # 3. A task killed while it plays, then the same submit again.
-kill_run=$out/kill/seed_1
+kill_run=$out/kill/table1
 t=$(now)
-submit "$kill_run" 1
-array=$(awk '$2 == "eval-2" {print $1}' "$kill_run/slurm/jobs.txt" | tail -1)
+"$experiment" submit table1 --out "$kill_run" "${table1_options[@]}" --slurm > /dev/null
+array=$(awk '$2 == "seed1-eval-2" {print $1}' "$kill_run/slurm/jobs.txt" | tail -1)
 victim=""
 for _ in $(seq 1 3000); do
   victim=$(squeue --noheader --jobs "$array" --states=RUNNING --format=%i 2> /dev/null | head -1 || true)
@@ -105,31 +109,33 @@ done
 scancel "$victim"
 game=${victim#*_}
 wait_for_jobs "$kill_run"
-task_log=$kill_run/slurm/logs/eval-2-${victim}.out
-if grep -qs "^$game," "$kill_run/eval/2/eval.csv" "$kill_run/eval/2/tasks/game_$game/eval.csv"; then
+task_log=$kill_run/slurm/logs/seed1-eval-2-${victim}.out
+if grep -qs "^$game," "$kill_run/seed_1/eval/2/eval.csv" "$kill_run/seed_1/eval/2/tasks/game_$game/eval.csv"; then
   say "task $victim finished its game before the cancel reached it; the kill was not tested"
   failures=$((failures + 1))
 fi
-say "cancelled evaluation task $victim (N = 2, game $game) while it ran; its log ends: $(tail -1 "$task_log")"
-report_log=$(ls "$kill_run"/slurm/logs/report-*.out | tail -1)
-if grep -q "N = 2: evaluation games $game " "$report_log" && [ ! -e "$kill_run/table1.md" ]; then
-  say "the report job named the missing game: $(grep 'N = 2:' "$report_log" | sed 's/^ *//')"
+say "cancelled evaluation task $victim (seed 1, N = 2, game $game) while it ran; its log ends: $(tail -1 "$task_log")"
+seed_report=$(ls "$kill_run"/slurm/logs/seed1-report-*.out | tail -1)
+seeds_report=$(ls "$kill_run"/slurm/logs/seeds-report-*.out | tail -1)
+if grep -q "N = 2: evaluation games $game " "$seed_report" && grep -q "seed 1, N = 2: evaluation games $game " "$seeds_report" \
+   && [ ! -e "$kill_run/seed_1/table1.md" ] && [ -e "$kill_run/seed_2/table1.md" ] && [ ! -e "$kill_run/seeds.md" ]; then
+  say "seed 1's report job and the seeds job named the missing game: $(grep 'seed 1, N = 2:' "$seeds_report" | sed 's/^ *//')"
 else
-  say "the report job did not name the killed game (its log: $report_log)"
+  say "the report jobs did not name the killed game as they should (logs: $seed_report, $seeds_report)"
   failures=$((failures + 1))
 fi
-submit "$kill_run" 1
+"$experiment" submit table1 --out "$kill_run" "${table1_options[@]}" --slurm > /dev/null
 wait_for_jobs "$kill_run"
 kill_seconds=$(seconds_since "$t")
-resubmitted=$(awk '/^# submitted/ {n++} n == 2 && !/^#/ {print $2, $3}' "$kill_run/slurm/jobs.txt" | paste -sd ';' -)
-say "second submit made: $resubmitted"
-compare_runs "$out/local/seed_1" "$kill_run" "seed 1 with a killed task, after the second submit, against local"
+say "second submit made: $(submitted_keys "$kill_run" 2)"
+compare_runs "$out/local/table1" "$kill_run" "table1 --seeds 1,2 with a killed task, after the second submit, against local"
 say "killed-task run, first submit to last job of the second: $kill_seconds s"
 
 # 4. A learning job that fails (a player program that exits at once): the arrays after it are
 # cancelled (--kill-on-invalid-dep=yes), and the report job still runs and names every game.
 failing_run=$out/kill/failing_learning
-"$experiment" submit table1 --out "$failing_run" --player /bin/false "${table1_options[@]}" --slurm > /dev/null
+"$experiment" submit table1 --out "$failing_run" --player /bin/false --games-learn 2 --games-eval 2 --checkpoints 0,2 \
+  --half-time 60 --slurm > /dev/null
 wait_for_jobs "$failing_run"
 report_log=$(ls "$failing_run"/slurm/logs/report-*.out | tail -1)
 if grep -q "learning games 1-2 " "$report_log" && grep -q "N = 2: evaluation games 1-2 " "$report_log" \
