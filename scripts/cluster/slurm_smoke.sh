@@ -151,4 +151,8 @@ if [ "$failures" -eq 0 ]; then
   exit 0
 fi
 say "$failures comparison(s) differed"
+# A game is its seeded game only while no player misses a synch cycle (on a starved machine the
+# server goes on without a late player's command): name the games where that happened.
+missed=$(grep -l "missed a cycle" $(find "$out" -name server.log) 2> /dev/null | sed "s|^$out/||; s|/server.log$||" | paste -sd ' ' -)
+[ -z "$missed" ] || say "games whose server logged a missed cycle (not repeatable): $missed"
 exit 1
