@@ -101,7 +101,8 @@ TEST(SlurmSeeds, AKilledTaskIsNamedByBothReportsAndTheSameSubmitAgainPlaysOnlyIt
   ASSERT_EQ(slurm.experiment(submit).code, 0);
   const std::size_t first = slurm.calls().size();
   auto outcomes = runJobs(slurm, slurm.calls(), {"seed2-eval-2:1"});
-  EXPECT_TRUE(outcomes.at("seed1-report").ok) << outcomes.at("seed1-report").output;
+  for (const std::string ok : {"seed1-learning", "seed1-eval-0", "seed1-eval-2", "seed1-report", "seed2-learning"})
+    EXPECT_TRUE(outcomes.at(ok).ok) << ok << ":\n" << outcomes.at(ok).output;
   const std::string logs = (cluster / "slurm" / "logs").string();
   EXPECT_FALSE(outcomes.at("seed2-report").ok);
   EXPECT_NE(outcomes.at("seed2-report").output.find("N = 2: evaluation games 1 (" + logs + "/seed2-eval-2-*_K.out"),
@@ -121,7 +122,8 @@ TEST(SlurmSeeds, AKilledTaskIsNamedByBothReportsAndTheSameSubmitAgainPlaysOnlyIt
   const auto second = slurm.callsAfter(first);
   std::vector<std::string> keys;
   for (const auto& call : second) keys.push_back(call.key());
-  ASSERT_EQ(keys, (std::vector<std::string>{"seed2-eval-2", "seed2-report", "seeds-report"})) << again.output;
+  ASSERT_EQ(keys, (std::vector<std::string>{"seed2-eval-2", "seed2-report", "seeds-report"}))
+      << again.output << "\nseed 2's learning job the first time:\n" << outcomes.at("seed2-learning").output;
   EXPECT_EQ(arrayTasks(second[0].script), (std::vector<int>{1}));
   EXPECT_EQ(second[0].valueOf("--dependency="), "");  // seed 2's learning is done
   EXPECT_EQ(second[1].valueOf("--dependency="), "afterany:" + second[0].id);

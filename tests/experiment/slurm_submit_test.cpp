@@ -183,6 +183,27 @@ TEST(SlurmSubmit, OptionsThatOnlyJobsUseAreRefused) {
   EXPECT_TRUE(slurm.calls().empty());
 }
 
+// Whatever game options a user gives (the era, the profile, server arguments) every job gets them
+// unchanged, since each runs the user's own command line.
+TEST(SlurmSubmit, TheGameOptionsReachEveryJobAsTheyWereGiven) {
+  const StandInSlurm slurm;
+  const std::string game = fakeGameOptions() + " --era rcssserver-19 --profile passgrad --server-arg server::coach=false";
+  const std::string table1 = " --games-learn 1 --games-eval 1 --checkpoints 0,1";
+  const std::vector<std::string> experiments{"table1" + game + table1, "table1" + game + table1 + " --seeds 1,2",
+                                             "policies" + game + " --policy u4=0,0,0,1,0 --games 1"};
+  for (std::size_t k = 0; k < experiments.size(); ++k) {
+    const std::string own = experiments[k] + " --out " + (slurm.root() / ("run" + std::to_string(k))).string();
+    const std::size_t before = slurm.calls().size();
+    const ProgramRun submitted = slurm.experiment("submit " + own + " --slurm");
+    ASSERT_EQ(submitted.code, 0) << own << ":\n" << submitted.output;
+    const auto calls = slurm.callsAfter(before);
+    EXPECT_GE(calls.size(), 2u) << own;
+    for (const auto& call : calls)
+      EXPECT_NE(call.script.find(std::string("exec ") + EXPERIMENT_BINARY + " " + own + " --part"), std::string::npos)
+          << call.script;
+  }
+}
+
 TEST(SlurmWorkflow, ArraySpecsAreSlurmRanges) {
   EXPECT_EQ(arraySpec({1, 2, 3, 5, 7, 8, 9}), "1-3,5,7-9");
   EXPECT_EQ(arraySpec({4}), "4");
