@@ -7,27 +7,15 @@
 
 #include "server/net/udp_client.h"
 #include "test_server.h"
+#include "udp_receive.h"
 
 namespace pg::server {
 namespace {
 
 using namespace std::chrono_literals;
 using testing::TestServer;
-
-std::vector<std::string> receiveAll(UdpClient& c, std::chrono::milliseconds timeout = 200ms) {
-  std::vector<std::string> out;
-  while (auto m = c.receive(timeout)) out.push_back(*m);
-  return out;
-}
-
-std::vector<std::string> receiveUntil(UdpClient& c, const std::string& prefix, std::chrono::milliseconds timeout = 3000ms) {
-  std::vector<std::string> out;
-  while (auto m = c.receive(timeout)) {
-    out.push_back(*m);
-    if (m->rfind(prefix, 0) == 0) break;
-  }
-  return out;
-}
+using testing::receiveAll;
+using testing::receiveUntil;
 
 bool contains(const std::vector<std::string>& v, const std::string& text) {
   return std::find(v.begin(), v.end(), text) != v.end();

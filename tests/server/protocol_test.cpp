@@ -11,12 +11,15 @@
 #include "common/sexp/sexp_reader.h"
 #include "server/net/udp_client.h"
 #include "test_server.h"
+#include "udp_receive.h"
 
 namespace pg::server {
 namespace {
 
 using namespace std::chrono_literals;
 using testing::TestServer;
+using testing::receiveAll;
+using testing::receiveUntil;
 
 // First `recv` text of connection 1 that starts with `prefix` in the real session.
 std::string fixtureMessage(const std::string& prefix) {
@@ -58,22 +61,6 @@ std::string shapeOf(const std::string& text) {
   sexp::Document doc;
   if (doc.parse(text)) return "<unparsable>";
   return shape(doc.top());
-}
-
-std::vector<std::string> receiveAll(UdpClient& c, std::chrono::milliseconds timeout = 300ms) {
-  std::vector<std::string> out;
-  while (auto m = c.receive(timeout)) out.push_back(*m);
-  return out;
-}
-
-// Reads until a datagram starting with `prefix`, returning everything read on the way.
-std::vector<std::string> receiveUntil(UdpClient& c, const std::string& prefix, std::chrono::milliseconds timeout = 3000ms) {
-  std::vector<std::string> out;
-  while (auto m = c.receive(timeout)) {
-    out.push_back(*m);
-    if (m->rfind(prefix, 0) == 0) break;
-  }
-  return out;
 }
 
 const std::vector<std::string> kSynch = {"server::synch_mode=true"};
