@@ -278,6 +278,27 @@ TEST(PlayerSerializer, FullstateLayoutPerFamily) {
       << out.str();
 }
 
+// rcssserver's v5 full state, which v7 clients get: no counts or arm, (ball ...), (l_UNUM ...) with
+// values quantised to 0.001, the stamina to an integer, effort and recovery to 0.0001; and the score
+// slip (with a left team the first figure is the right team's goals, the second 0).
+TEST(PlayerSerializer, Version7FullstateIsRcssserversVersion5Layout) {
+  Scene s;
+  PlayerState& me = s.add(kMe, {-9.4, 0.00049}, 7, 45.00001);
+  me.goalie = true;
+  me.vel = Vec2(0.24, -0.0004);
+  me.stamina = 7999.9;
+  me.effort = 0.99996;
+  me.recovery = 0.87654;
+  s.add({Side::Right, 4}, {5, 1.23456}, 9).type = 3;
+  s.world.ball.pos = Vec2(1.23456, -2);
+  s.world.game.score = {2, 3};
+  MessageBuffer out;
+  buildFullstate(s.world, s.sp, kMe, out);
+  EXPECT_EQ(out.str(),
+            "(fullstate 0 (pmode before_kick_off) (vmode high normal) (score 3 0) (ball 1.235 -2 0 0)"
+            " (l_1 -9.4 0 0.24 -0 45 0 7999 1 0.8765) (r_4 5 1.235 0 0 0 0 8000 1 1))");
+}
+
 TEST(PlayerSerializer, FamiliesAndTheirVersions) {
   const std::vector<std::pair<double, int>> cases = {{7, 7},   {8, 8},   {9.3, 8}, {11.9, 8}, {12, 12},
                                                      {13, 13}, {14, 14}, {17, 14}, {18, 18},  {19.5, 18}};

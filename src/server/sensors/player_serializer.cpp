@@ -140,7 +140,40 @@ class SerializerV7 : public PlayerSerializer {
   void playerHear(int time, int dir, bool, int, std::string_view text, MessageBuffer& out) const override {
     out.put("(hear ").putInt(time).put(' ').putInt(dir).put(" \"").put(text).put("\")");
   }
+  void fullstate(const WorldState& world, const ServerParam& sp, const PlayerState& me,
+                 MessageBuffer& out) const override;
 };
+
+// rcssserver's full state of versions 5-7 (FullStateSenderPlayerV5 with the v1 serializer): no counts
+// and no arm, the ball as (ball ...), players as (l_UNUM ...) without goalie mark or type, and the
+// values quantised: positions, velocities and angles to 0.001 (a float step), stamina to an integer,
+// effort and recovery to 0.0001. Its score has rcssserver's slip: with a left team the first figure
+// is the right team's goals and the second always 0.
+void SerializerV7::fullstate(const WorldState& world, const ServerParam&, const PlayerState& me,
+                             MessageBuffer& out) const {
+  const double step = static_cast<double>(0.001f);
+  const GameState& g = world.game;
+  out.put("(fullstate ").putInt(g.time);
+  out.put(" (pmode ");
+  if (world.ball_holder) out.put(world.ball_holder->side == Side::Left ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
+  else out.put(toString(g.play_mode));
+  out.put(')');
+  out.put(" (vmode ").put(me.view_high ? "high " : "low ").put(widthName(me.view_width)).put(')');
+  const int first = g.team_names[0].empty() ? 0 : g.score[1];
+  out.put(" (score ").putInt(first).put(" 0)");
+  out.put(" (ball").spaceNumber(quantize(world.ball.pos.x(), step)).spaceNumber(quantize(world.ball.pos.y(), step));
+  out.spaceNumber(quantize(world.ball.vel.x(), step)).spaceNumber(quantize(world.ball.vel.y(), step)).put(')');
+  for (const PlayerState& p : world.players) {
+    if (!p.enabled) continue;
+    out.put(" (").put(sideChar(p.id.side)).put('_').putInt(p.id.unum);
+    out.spaceNumber(quantize(p.pos.x(), step)).spaceNumber(quantize(p.pos.y(), step));
+    out.spaceNumber(quantize(p.vel.x(), step)).spaceNumber(quantize(p.vel.y(), step));
+    out.spaceNumber(quantize(p.body_committed, step)).spaceNumber(quantize(p.neck_committed, step));
+    out.spaceInt(static_cast<int>(p.stamina)).spaceNumber(quantize(p.effort, 0.0001));
+    out.spaceNumber(quantize(p.recovery, 0.0001)).put(')');
+  }
+  out.put(')');
+}
 
 class SerializerV8 : public SerializerV7 {
  public:
@@ -161,6 +194,10 @@ class SerializerV8 : public SerializerV7 {
   bool seesPointing() const override { return true; }
   void seenPlayerState(const PlayerState& other, MessageBuffer& out) const override {
     if (other.tackling()) out.put(" t");
+  }
+  void fullstate(const WorldState& world, const ServerParam& sp, const PlayerState& me,
+                 MessageBuffer& out) const override {
+    PlayerSerializer::fullstate(world, sp, me, out);
   }
 
  protected:
@@ -312,6 +349,11 @@ void PlayerSerializer::playerHear(int time, int dir, bool teammate, int unum, st
 
 void PlayerSerializer::selfHear(int time, std::string_view text, MessageBuffer& out) const {
   out.put("(hear ").putInt(time).put(" self \"").put(text).put("\")");
+}
+
+void PlayerSerializer::coachHear(int time, Side coach, std::string_view text, MessageBuffer& out) const {
+  out.put("(hear ").putInt(time).put(coach == Side::Left ? " online_coach_left \"" : " online_coach_right \"");
+  out.put(text).put("\")");
 }
 
 void PlayerSerializer::senseBody(const WorldState& world, const ServerParam& sp, const PlayerState& p,

@@ -5,7 +5,7 @@
 //
 //   family  versions  what it changed
 //   7       7         hear with quoted text but no sender; positional server_param/player_param/
-//                     player_type; sense_body without arm, focus and tackle
+//                     player_type; sense_body without arm, focus and tackle; the v5 fullstate
 //   8       8-11      named parameters (entries by their first version); sense_body arm, focus, tackle;
 //                     hear "our UNUM" / "opp"; seen players carry the pointing direction and " t"
 //   12      12        sense_body collision
@@ -60,7 +60,9 @@ class PlayerSerializer {
 
   // --- sense_body and fullstate
   void senseBody(const WorldState& world, const ServerParam& sp, const PlayerState& p, MessageBuffer& out) const;
-  void fullstate(const WorldState& world, const ServerParam& sp, const PlayerState& me, MessageBuffer& out) const;
+  // rcssserver's v8 layout (v7 has its own, SerializerV7).
+  virtual void fullstate(const WorldState& world, const ServerParam& sp, const PlayerState& me,
+                         MessageBuffer& out) const;
 
   // --- see
   virtual VisualFade fade(const PlayerType& observer_type) const;
@@ -75,13 +77,15 @@ class PlayerSerializer {
   // A player's say heard by another player (dir in whole degrees relative to the listener's body).
   virtual void playerHear(int time, int dir, bool teammate, int unum, std::string_view text, MessageBuffer& out) const;
   void selfHear(int time, std::string_view text, MessageBuffer& out) const;
+  // A bare-text say of an online coach (a coach before v7): (hear TIME online_coach_SIDE "MSG").
+  void coachHear(int time, Side coach, std::string_view text, MessageBuffer& out) const;
 
  protected:
   virtual void senseBodyData(const WorldState& world, const ServerParam& sp, const PlayerState& p,
                              MessageBuffer& out) const;
   virtual void putBodyStamina(const PlayerState& p, MessageBuffer& out) const;
   virtual void putBodyCounts(const CommandCounters& c, MessageBuffer& out) const;
-  // fullstate pieces (v8 layout; v7 clients get it too)
+  // fullstate pieces (v8 layout)
   virtual void putFullstateCounts(const CommandCounters& c, MessageBuffer& out) const;
   virtual void putFullstatePlayerHead(const PlayerState& p, MessageBuffer& out) const;
   virtual void putFullstateFocus(const PlayerState& /*p*/, MessageBuffer& /*out*/) const {}
