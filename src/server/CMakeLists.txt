@@ -9,6 +9,7 @@ add_library(server_sensors
   sensors/body_sensor.cpp
   sensors/aural_sensor.cpp
   sensors/coach_visual.cpp
+  sensors/coach_serializer.cpp
   sensors/player_serializer.cpp
 )
 target_include_directories(server_sensors PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -199,6 +199,8 @@ TEST(OnlineCoach, SeesTheFieldEachCycleWithItsEyeOnAndChangesPlayerTypes) {
   EXPECT_FALSE(anyStartsWith(receiveAll(coach, 100ms), "(see_global ")) << "eye off by default";
 
   coach.send("(change_player_type 1 3)");
+  // rcssserver tells the coaches of a substitution before it answers the one that asked.
+  EXPECT_EQ(nextReply(coach), "(change_player_type 1 3)");
   EXPECT_EQ(nextReply(coach), "(ok change_player_type 1 3)");
   auto to_player = playerCycle(player);  // the sensors queued before the change, then the change
   for (const auto& m : playerCycle(player)) to_player.push_back(m);
@@ -209,13 +211,22 @@ TEST(OnlineCoach, SeesTheFieldEachCycleWithItsEyeOnAndChangesPlayerTypes) {
   EXPECT_EQ(nextReply(coach), "(warning no_such_player)");
   coach.send("(change_player_type one)");
   EXPECT_EQ(nextReply(coach), "(error illegal_command_form)");
+  // A coach-language message goes out with the next step; a player that has not declared the
+  // versions it understands hears it as unsupported.
   coach.send("(say (freeform \"pass more\"))");
   EXPECT_EQ(nextReply(coach), "(ok say)");
   auto heard = playerCycle(player);
   for (const auto& m : playerCycle(player)) heard.push_back(m);
-  EXPECT_TRUE(std::any_of(heard.begin(), heard.end(), [](const std::string& m) {
-    return m.find(" online_coach_left (freeform \"pass more\"))") != std::string::npos;
-  }));
+  EXPECT_TRUE(contains(heard, "(hear 0 online_coach_left (unsupported_clang))")) << ::testing::PrintToString(heard);
+  // The player declares the versions (executed with the next step); its coach is told them.
+  playerCycle(player, "(clang (ver 7 8))");
+  EXPECT_TRUE(contains(playerCycle(player), "(ok clang (ver 7 8))"));
+  EXPECT_EQ(nextReply(coach), "(clang (ver (p \"Alpha\" 1) 7 8))");
+  coach.send("(say (freeform \"pass less\"))");
+  EXPECT_EQ(nextReply(coach), "(ok say)");
+  heard = playerCycle(player);
+  for (const auto& m : playerCycle(player)) heard.push_back(m);
+  EXPECT_TRUE(contains(heard, "(hear 0 online_coach_left (freeform \"pass less\"))")) << ::testing::PrintToString(heard);
   coach.send("(fly)");
   EXPECT_EQ(nextReply(coach), "(error unknown_command)");
 

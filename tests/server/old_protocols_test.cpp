@@ -189,9 +189,6 @@ TEST(OldProtocols, Version9OnlineCoachGetsItsDialect) {
   UdpClient player;
   player.sendTo(init("Alpha", "9.3"), server.port());
   receiveAll(player, 100ms);
-  UdpClient bad;
-  bad.sendTo("(init Alpha (version 6))", server.onlineCoachPort());
-  EXPECT_EQ(bad.receive(2000ms).value_or("<nothing>"), "(error illegal_client_version)");
   UdpClient coach;
   coach.sendTo("(init Alpha (version 9.3))", server.onlineCoachPort());
   const auto welcome = receiveAll(coach);
@@ -217,13 +214,87 @@ TEST(OldProtocols, Version9OnlineCoachGetsItsDialect) {
            std::regex_search(m, std::regex(R"(\(\(p "Alpha" 1\)( -?[0-9.e+-]+){4} -?\d+ -?\d+ -?\d+\))"));
   })) << ::testing::PrintToString(seen);
   coach.send("(change_player_type 1 3)");
-  std::string reply;
-  for (auto m = coach.receive(1000ms); m; m = coach.receive(1000ms))
-    if (!startsWith(*m, "(see_global ") && *m != "(think)") {
-      reply = *m;
-      break;
+  std::vector<std::string> replies;
+  for (auto m = coach.receive(1000ms); m && replies.size() < 2; m = coach.receive(1000ms))
+    if (!startsWith(*m, "(see_global ") && *m != "(think)") replies.push_back(*m);
+  // rcssserver announces the substitution to the coaches (v7+) before it answers.
+  EXPECT_EQ(replies, (std::vector<std::string>{"(change_player_type 1 3)", "(ok change_player_type 1 3)"}));
+}
+
+// rcssserver 19 takes an online coach of every version from 5 (also when the init names none, e.g.
+// `(init TEAM NAME)`) to 19; versions 5 and 6 get no parameter messages, 5 is not even told its side. Below 5 the init is
+// refused at once, from 20 on after the team checks.
+TEST(OldProtocols, OnlineCoachesFrom5To19AreAcceptedOthersRefused) {
+  TestServer server({"server::synch_mode=true"});
+  UdpClient player;
+  player.sendTo(init("Alpha", "19"), server.port());
+  receiveAll(player, 100ms);
+  const auto welcome = [&](const std::string& init_text) {
+    UdpClient c;
+    c.sendTo(init_text, server.onlineCoachPort());
+    const auto got = receiveAll(c);
+    if (!got.empty() && !startsWith(got[0], "(error")) c.send("(bye)");
+    receiveAll(c, 50ms);
+    return got;
+  };
+  using Messages = std::vector<std::string>;
+  EXPECT_EQ(welcome("(init Alpha (version 4.9))"), Messages{"(error illegal_client_version)"});
+  EXPECT_EQ(welcome("(init Beta (version 4))"), Messages{"(error illegal_client_version)"});
+  EXPECT_EQ(welcome("(init Alpha (version 20))"), Messages{"(error illegal_client_version)"});
+  EXPECT_EQ(welcome("(init Beta (version 20))"), Messages{"(error no_such_team)"});
+  // rcssserver's init scan wants a coach name or a version after the team name.
+  EXPECT_EQ(welcome("(init Alpha)"), Messages{"(error illegal_command_form)"});
+  EXPECT_EQ(welcome("(init Alpha Coach)"), Messages{"(init ok)"});
+  EXPECT_EQ(welcome("(init Alpha (version 5.9))"), Messages{"(init ok)"});
+  EXPECT_EQ(welcome("(init Alpha Coach (version 6))"), Messages{"(init l ok)"});
+  const auto v7 = welcome("(init Alpha (version 7))");
+  ASSERT_EQ(v7.size(), 1u + 1 + 1 + 18);
+  EXPECT_EQ(v7[0], "(init l ok)");
+  EXPECT_TRUE(std::regex_match(v7[1], std::regex(R"(\(server_param [-0-9. ]+\))"))) << v7[1];
+  EXPECT_EQ(welcome("(init Alpha (version 19.9))").size(), 1u + 1 + 1 + 18);
+}
+
+// A version 5 coach's dialect: (see TIME ...) with long names and body and neck before the velocity,
+// a player's say heard as (hear TIME (player TEAM UNUM) MSG), a bare-text say that the players hear
+// quoted, no warning for a datagram without NUL, and no word of substitutions.
+TEST(OldProtocols, Version5OnlineCoachGetsItsDialect) {
+  TestServer server({"server::synch_mode=true"});
+  UdpClient player;
+  player.sendTo(init("Alpha", "19"), server.port());
+  receiveAll(player, 100ms);
+  UdpClient coach;
+  coach.sendTo("(init Alpha (version 5))", server.onlineCoachPort());
+  EXPECT_EQ(receiveAll(coach), std::vector<std::string>{"(init ok)"});
+  coach.send("(say hello (mates))");
+  EXPECT_EQ(coach.receive(2000ms).value_or("<nothing>"), "(ok say)");
+  coach.send("(change_player_type 1 2)");
+  EXPECT_EQ(coach.receive(2000ms).value_or("<nothing>"), "(ok change_player_type 1 2)");
+  coach.send("(look)", false);  // no NUL: no warning below 8
+  const std::string look = coach.receive(2000ms).value_or("<nothing>");
+  EXPECT_TRUE(std::regex_match(look, std::regex(R"(\(ok look 0 \(\(goal r\) 52\.5 0\) \(\(goal l\) -52\.5 0\) )"
+                                                R"(\(\(ball\) 0 0 0 0\) \(\(player Alpha 1\) -?[0-9.]+ -?[0-9.]+ -?\d+ 0 0 0\)\))")))
+      << look;
+  coach.send("(eye on)");
+  EXPECT_EQ(coach.receive(2000ms).value_or("<nothing>"), "(ok eye on)");
+  const auto heard = phase(player, "(say ready)");
+  // The text runs to the command's last ')', which is cut off.
+  EXPECT_NE(std::find(heard.begin(), heard.end(), "(hear 0 online_coach_left \"hello (mates)\")"), heard.end())
+      << ::testing::PrintToString(heard);
+  EXPECT_NE(std::find(heard.begin(), heard.end(), "(change_player_type 1 2)"), heard.end());
+  // The player's say is executed with the next step, after the coach's first see and think.
+  std::vector<std::string> to_coach;
+  int thinks = 0;
+  for (auto m = coach.receive(2000ms); m && thinks < 2; m = thinks < 2 ? coach.receive(2000ms) : std::nullopt) {
+    to_coach.push_back(*m);
+    if (*m == "(think)") {
+      ++thinks;
+      coach.send("(done)");
     }
-  EXPECT_EQ(reply, "(ok change_player_type 1 3)");
+  }
+  EXPECT_NE(std::find(to_coach.begin(), to_coach.end(), "(hear 0 (player Alpha 1) ready)"), to_coach.end())
+      << ::testing::PrintToString(to_coach);
+  EXPECT_TRUE(std::any_of(to_coach.begin(), to_coach.end(), [](const std::string& m) { return startsWith(m, "(see 0 ((goal r) 52.5 0) "); }));
+  EXPECT_FALSE(std::any_of(to_coach.begin(), to_coach.end(), [](const std::string& m) { return startsWith(m, "(change_player_type"); }));
 }
 
 // rcssserver 19 segfaults here: the online coach has gone at time_over and the players keep saying.

@@ -1,13 +1,18 @@
 // ServerApp: the online coaches (spec 1.5, rcssserver's OnlineCoach). A coach connects to olcoach_port
 // with `(init TEAM [NAME] [(version V)])` for a team that has players, gets `(init SIDE ok)` and the
-// parameter messages, and then talks to its own socket: look/check_ball/team_names, eye (see_global
-// every cycle), change_player_type with the substitution limits, freeform say, done, bye. In synch
-// mode a coach with its eye on gets (think) and is waited for like a player.
+// parameter messages (each in its version's form, coach_serializer.h), and then talks to its own
+// socket: look/check_ball/team_names, eye (see_global every cycle), change_player_type with the
+// substitution limits, say (freeform; a bare text before v7), done, bye. In synch mode a coach with
+// its eye on gets (think) and is waited for like a player.
+#include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <ostream>
+#include <vector>
 
 #include "server/app/server_app.h"
+#include "server/sensors/coach_serializer.h"
 #include "server/sensors/coach_visual.h"
 
 namespace pg::server {
@@ -51,7 +56,7 @@ std::string commandName(std::string_view s) {
 
 struct CoachInit {
   std::string team;
-  double version = 5.0;  // rcssserver's default online coach version
+  double version = OnlineCoachSerializer::kDefaultVersion;
   std::string error;
 };
 
@@ -91,10 +96,9 @@ CoachInit parseCoachInit(std::string_view text) {
     rest.remove_prefix(1);
     if (!rest.empty() && rest.front() != '(' && rest.front() != ')' && !isSpace(rest.front()))
       return failed("(error illegal_client_version)");
-    if (r.version < 5.0) return failed("(error illegal_client_version)");
+    if (r.version < OnlineCoachSerializer::kDefaultVersion) return failed("(error illegal_client_version)");
   }
-  // rcssserver has serializers from v5 (its default) to v19; ours start at 7 (coach_visual.h).
-  if (r.version < 7.0 || r.version >= 20.0) return failed("(error illegal_client_version)");
+  // A version from 20 on has no serializer: refused after the team checks (initOnlineCoach).
   return r;
 }
 
@@ -129,6 +133,7 @@ void ServerApp::initOnlineCoach(const UdpEndpoint& from, std::string_view text) 
   if (!side) return olcoach_socket_->queue("(error no_such_team)", from);
   auto& slot = olcoaches_[static_cast<std::size_t>(sideIndex(*side))];
   if (slot) return olcoach_socket_->queue("(error already_have_coach)", from);
+  if (!OnlineCoachSerializer::supported(init.version)) return olcoach_socket_->queue("(error illegal_client_version)", from);
   auto coach = std::make_unique<OnlineCoach>();
   coach->socket = UdpSocket::create();
   if (auto e = coach->socket->bind(opt_.host, 0)) return olcoach_socket_->queue("(error connection_failed)", from);
@@ -140,9 +145,11 @@ void ServerApp::initOnlineCoach(const UdpEndpoint& from, std::string_view text) 
   poller_.add(coach->socket, [this, s](const UdpEndpoint&, std::string_view b) { onOnlineCoachDatagram(s, b); });
   slot = std::move(coach);
   out_ << "A new (v" << static_cast<int>(init.version) << ") online coach (" << init.team << ") connected.\n";
+  const OnlineCoachSerializer& dialect = OnlineCoachSerializer::forVersion(init.version);
   buffer_.clear();
-  buffer_.put("(init ").put(sideChar(s)).put(" ok)");
+  dialect.init(s, buffer_);
   slot->socket->queue(buffer_.view(), slot->peer);
+  if (!dialect.getsParameters()) return;
   sendParameters(*slot, slot->version);
   for (const PlayerState& p : sim_.state().players) {
     if (!p.enabled || p.type == 0) continue;
@@ -152,12 +159,17 @@ void ServerApp::initOnlineCoach(const UdpEndpoint& from, std::string_view text) 
     buffer_.put(')');
     slot->socket->queue(buffer_.view(), slot->peer);
   }
+  for (std::size_t i = 0; i < clients_.size(); ++i) {
+    const Client* c = clients_[i].get();
+    if (c && (c->clang_min != 0 || c->clang_max != 0)) sendClangVersions(*slot, sim_.state().players[i], *c);
+  }
 }
 
 void ServerApp::onOnlineCoachDatagram(Side side, std::string_view bytes) {
   OnlineCoach* coach = olcoaches_[static_cast<std::size_t>(sideIndex(side))].get();
   if (!coach || bytes.empty()) return;
-  if (bytes.back() != '\0') coach->socket->queue("(warning message_not_null_terminated)", coach->peer);
+  if (bytes.back() != '\0' && OnlineCoachSerializer::forVersion(coach->version).warnsUnterminated())
+    coach->socket->queue("(warning message_not_null_terminated)", coach->peer);
   const std::string_view text = withoutTerminator(bytes);
   if (!text.empty()) executeOnlineCoach(*coach, text);
 }
@@ -167,7 +179,11 @@ void ServerApp::executeOnlineCoach(OnlineCoach& coach, std::string_view text) {
   const std::string com = commandName(text);
   const auto reply = [&](std::string_view r) { coach.socket->queue(r, coach.peer); };
   if (com.empty()) return reply("(error illegal_command_form)");
-  if (com == "check_ball" || com == "look" || com == "team_names") {
+  if (com == "look") {
+    buffer_.clear();
+    OnlineCoachSerializer::forVersion(coach.version).look(sim_.state(), sim_.serverParam(), buffer_);
+    reply(buffer_.view());
+  } else if (com == "check_ball" || com == "team_names") {
     for (const std::string& r : sim_.executeTrainerCommand("(" + com + ")").replies) reply(r);
   } else if (com == "eye") {
     std::string_view s = text.substr(text.find("eye") + 3);
@@ -181,10 +197,13 @@ void ServerApp::executeOnlineCoach(OnlineCoach& coach, std::string_view text) {
     const std::string copy(text);
     if (std::sscanf(copy.c_str(), " ( change_player_type %d %d )%n", &unum, &type, &used) < 2)
       return reply("(error illegal_command_form)");
-    reply(sim_.onlineCoachChangePlayerType(coach.side, unum, type));
+    // rcssserver announces a granted substitution (to the players and the coaches) before its ok.
+    const std::string answer = sim_.onlineCoachChangePlayerType(coach.side, unum, type);
     flushEvents();
+    reply(answer);
   } else if (com == "say") {
-    onlineCoachSay(coach, text);
+    if (OnlineCoachSerializer::forVersion(coach.version).saysBareText()) onlineCoachBareSay(coach, text);
+    else onlineCoachSay(coach, text);
   } else if (com == "done") {
     coach.done = true;
   } else if (com == "bye") {
@@ -197,36 +216,105 @@ void ServerApp::executeOnlineCoach(OnlineCoach& coach, std::string_view text) {
   }
 }
 
-// Only freeform messages are understood (rcssserver parses the whole coach language). They are not
-// allowed in play_on, and at most say_coach_cnt_max are allowed per game.
+// Only freeform messages are understood (rcssserver parses the whole coach language): a text longer
+// than say_coach_msg_size does not parse; not allowed in play_on; at most say_coach_cnt_max per game.
+// An accepted message waits in the coach's queue for the next step (sendCoachLanguage).
 void ServerApp::onlineCoachSay(OnlineCoach& coach, std::string_view text) {
   const auto reply = [&](std::string_view r) { coach.socket->queue(r, coach.peer); };
   const auto message = freeformText(text);
-  if (!message) return reply("(error could_not_parse_say)");
   const ServerParam& sp = sim_.serverParam();
+  if (!message || static_cast<int>(message->size()) > sp.say_coach_msg_size) return reply("(error could_not_parse_say)");
   if (sim_.state().game.play_mode == PlayMode::PlayOn) return reply("(error cannot_say_freeform_while_playon)");
   if (sp.say_coach_cnt_max >= 0 && coach.freeform_said >= sp.say_coach_cnt_max)
     return reply("(error said_too_many_freeform_messages)");
   ++coach.freeform_said;
-  std::string msg = *message;
-  if (static_cast<int>(msg.size()) > sp.say_coach_msg_size) msg.resize(static_cast<std::size_t>(sp.say_coach_msg_size));
+  coach.queued.push_back({*message, sim_.state().game.time});
+  reply("(ok say)");
+}
+
+// At the start of each step rcssserver says every queued coach-language message that may go (any
+// outside play_on; in play_on those older than clang_mess_delay cycles; its per-cycle limit has no
+// effect), in order: the coach's own players hear (hear TIME online_coach_SIDE (freeform "TEXT")),
+// or (unsupported_clang) when the versions they declared do not cover freeform (7 or 8); the
+// trainer with its ear on hears (hear TIME online_coach_SIDE "(freeform "TEXT")").
+void ServerApp::sendCoachLanguage() {
+  const WorldState& world = sim_.state();
+  const int time = world.game.time;
+  for (auto& c : olcoaches_) {
+    if (!c) continue;
+    const char* name = c->side == Side::Left ? " online_coach_left " : " online_coach_right ";
+    std::size_t sent = 0;
+    for (; sent < c->queued.size(); ++sent) {
+      const OnlineCoach::Freeform& m = c->queued[sent];
+      if (world.game.play_mode == PlayMode::PlayOn && time - m.time_recv < sim_.serverParam().clang_mess_delay) break;
+      for (std::size_t i = 0; i < clients_.size(); ++i) {
+        const PlayerState& p = world.players[i];
+        const Client* client = clients_[i].get();
+        if (!client || !p.enabled || p.id.side != c->side) continue;
+        const int min = client->clang_min, max = client->clang_max;
+        const bool understood = (min <= 7 && max >= 7) || (min <= 8 && max >= 8);
+        buffer_.clear();
+        buffer_.put("(hear ").putInt(time).put(name);
+        if (understood) buffer_.put("(freeform \"").put(m.text).put("\"))");
+        else buffer_.put("(unsupported_clang))");
+        clients_[i]->socket->queue(buffer_.view(), clients_[i]->peer);
+      }
+      if (trainer_ && trainer_->ear) {
+        buffer_.clear();
+        buffer_.put("(hear ").putInt(time).put(name).put("\"(freeform \"").put(m.text).put("\")\")");
+        trainer_->socket->queue(buffer_.view(), trainer_->peer);
+      }
+    }
+    c->queued.erase(c->queued.begin(), c->queued.begin() + static_cast<std::ptrdiff_t>(sent));
+  }
+}
+
+// rcssserver tells a team's online coach (v8+) which coach-language versions each player declared:
+// at its init for every player that did, and later as each does.
+void ServerApp::sendClangVersions(OnlineCoach& coach, const PlayerState& p, const Client& client) {
+  if (!OnlineCoachSerializer::forVersion(coach.version).hearsClangVersions()) return;
   buffer_.clear();
-  buffer_.put("(hear ").putInt(sim_.state().game.time).put(coach.side == Side::Left ? " online_coach_left" : " online_coach_right");
-  buffer_.put(" (freeform \"").put(msg).put("\"))");
-  for (std::size_t i = 0; i < clients_.size(); ++i)
-    if (clients_[i] && sim_.state().players[i].enabled) clients_[i]->socket->queue(buffer_.view(), clients_[i]->peer);
+  buffer_.put("(clang (ver ");
+  putShortPlayerName(sim_.state(), p, buffer_);
+  buffer_.put(' ').putInt(client.clang_min).put(' ').putInt(client.clang_max).put("))");
+  coach.socket->queue(buffer_.view(), coach.peer);
+}
+
+// A coach before v7 (rcssserver's "pre v7.0" say): `(say TEXT)` with TEXT of the characters
+// [-0-9a-zA-Z ().+*/?<>_], cut to say_coach_msg_size (or without its closing parenthesis), heard by
+// the players and the trainer at once (AuralSensor::coachSay); not in play_on. rcssserver does not
+// count these messages, so only a say_coach_cnt_max of 0 refuses them.
+void ServerApp::onlineCoachBareSay(OnlineCoach& coach, std::string_view text) {
+  const auto reply = [&](std::string_view r) { coach.socket->queue(r, coach.peer); };
+  const ServerParam& sp = sim_.serverParam();
+  if (sim_.state().game.play_mode == PlayMode::PlayOn) return reply("(warning cannot_say_while_playon)");
+  if (sp.say_coach_cnt_max >= 0 && coach.freeform_said >= sp.say_coach_cnt_max) return reply("(error said_too_many_messages)");
+  const std::string copy(text);
+  std::vector<char> com(copy.size() + 1), msg(copy.size() + 1);
+  if (std::sscanf(copy.c_str(), " ( %s %[-0-9a-zA-Z ().+*/?<>_]", com.data(), msg.data()) < 2)
+    return reply("(error illegal_command_form)");
+  std::string said(msg.data());
+  if (static_cast<int>(said.size()) > sp.say_coach_msg_size) said.resize(static_cast<std::size_t>(std::max(sp.say_coach_msg_size, 0)));
+  else if (!said.empty() && said.back() == ')') said.pop_back();
+  aural_.coachSay(sim_.state(), coach.side, said, [this](PlayerId id, std::string_view t) { sendToPlayer(id.index(), t); });
+  if (trainer_ && trainer_->ear) {
+    buffer_.clear();
+    buffer_.put("(hear ").putInt(sim_.state().game.time);
+    buffer_.put(coach.side == Side::Left ? " online_coach_left \"" : " online_coach_right \"").put(said).put("\")");
+    trainer_->socket->queue(buffer_.view(), trainer_->peer);
+  }
   reply("(ok say)");
 }
 
 void ServerApp::sendOnlineCoachVisuals() {
-  double built_for = 0.0;  // the version family the buffer holds (0: none yet)
+  int built_for = 0;  // the coach family the buffer holds (0: none yet)
   for (auto& c : olcoaches_) {
     if (!c || !c->eye) continue;
-    const double family = c->version >= 13.0 ? 13.0 : c->version >= 8.0 ? 8.0 : 7.0;
-    if (built_for != family) {
+    const OnlineCoachSerializer& dialect = OnlineCoachSerializer::forVersion(c->version);
+    if (built_for != dialect.family()) {
       buffer_.clear();
-      buildSeeGlobal(sim_.state(), sim_.serverParam(), buffer_, family);
-      built_for = family;
+      dialect.seeGlobal(sim_.state(), sim_.serverParam(), buffer_);
+      built_for = dialect.family();
     }
     c->socket->queue(buffer_.view(), c->peer);
   }

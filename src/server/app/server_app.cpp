@@ -8,6 +8,7 @@
 
 #include "common/params/param_io.h"
 #include "server/sensors/body_sensor.h"
+#include "server/sensors/coach_serializer.h"
 #include "server/sensors/coach_visual.h"
 #include "server/sensors/player_serializer.h"
 
@@ -217,12 +218,14 @@ void ServerApp::step() {
     // early players' noisy turns drew from the noise generator a timing-dependent number of times).
     if (auto_mode_.afterStep(sim_.state().game.play_mode, sim_.state().game.time, false) == AutoMode::Action::KickOff)
       sim_.startKickOff();  // connect_wait ran out with players missing: play with who is there
+    sendCoachLanguage();
     flushEvents();
     return;
   }
   t0 = Clock::now();
   // The visual tick between the think phase's end and the step (clients without synch see).
   sendVisualTicks(VisualTicks::kBeforeStep);
+  sendCoachLanguage();
   sim_.step();
   if (rcg_) rcg_->recordStep(sim_.state());
   const GameState& g = sim_.state().game;
@@ -343,6 +346,15 @@ void ServerApp::flushEvents() {
       buffer_.put(')');
       clients_[i]->socket->queue(buffer_.view(), clients_[i]->peer);
     }
+    // The online coaches from v7 on: their own team's with the type, the other's without.
+    for (auto& c : olcoaches_) {
+      if (!c || !OnlineCoachSerializer::forVersion(c->version).getsTypeChanges()) continue;
+      buffer_.clear();
+      buffer_.put("(change_player_type ").putInt(change.player.unum);
+      if (c->side == change.player.side) buffer_.spaceInt(change.type);
+      buffer_.put(')');
+      c->socket->queue(buffer_.view(), c->peer);
+    }
     if (rcl_) rcl_->typeChange(g, change.player, change.type);
   }
   if (!ev.says.empty()) {
@@ -353,16 +365,21 @@ void ServerApp::flushEvents() {
 }
 
 // rcssserver lets the trainer (with its ear on) and every online coach hear each player's say at
-// once, whatever the distance, as (hear TIME (p "TEAM" UNUM[ goalie]) "MSG").
+// once, whatever the distance, as (hear TIME (p "TEAM" UNUM[ goalie]) "MSG") (an online coach
+// before v7: (hear TIME (player TEAM UNUM) MSG)).
 void ServerApp::sendSaysToCoaches(const std::vector<SayMessage>& says) {
-  const bool trainer_hears = trainer_ && trainer_->ear;
-  const bool any_online_coach = std::any_of(olcoaches_.begin(), olcoaches_.end(), [](const auto& c) { return c != nullptr; });
-  if (!trainer_hears && !any_online_coach) return;
   for (const SayMessage& say : says) {
-    buffer_.clear();
-    buildCoachHearOfSay(sim_.state(), say, buffer_);
-    if (trainer_hears) trainer_->socket->queue(buffer_.view(), trainer_->peer);
-    sendToOnlineCoaches(buffer_.view());
+    if (trainer_ && trainer_->ear) {
+      buffer_.clear();
+      buildCoachHearOfSay(sim_.state(), say, buffer_);
+      trainer_->socket->queue(buffer_.view(), trainer_->peer);
+    }
+    for (auto& c : olcoaches_) {
+      if (!c) continue;
+      buffer_.clear();
+      OnlineCoachSerializer::forVersion(c->version).hearOfSay(sim_.state(), say, buffer_);
+      c->socket->queue(buffer_.view(), c->peer);
+    }
   }
 }
 

@@ -80,6 +80,7 @@ class ServerApp final : public CycleLoop {
     int visual_ticks = 0;               // without synch see: visual ticks since the last see
     std::vector<std::string> pending;   // synch mode: datagrams kept until the step, in arrival order
     std::string init_text;              // the (init ...) that seated this player
+    int clang_min = 0, clang_max = 0;   // coach-language versions declared by (clang (ver MIN MAX))
   };
   struct Trainer : Client {
     bool eye = false;
@@ -99,11 +100,19 @@ class ServerApp final : public CycleLoop {
     bool eye = false;
     double version = 19.0;
     int freeform_said = 0;
+    struct Freeform {
+      std::string text;
+      int time_recv = 0;
+    };
+    std::vector<Freeform> queued;  // accepted coach-language messages not yet said
   };
   void initOnlineCoach(const UdpEndpoint& from, std::string_view text);
   void onOnlineCoachDatagram(Side side, std::string_view bytes);
   void executeOnlineCoach(OnlineCoach& coach, std::string_view text);
   void onlineCoachSay(OnlineCoach& coach, std::string_view text);
+  void onlineCoachBareSay(OnlineCoach& coach, std::string_view text);
+  void sendCoachLanguage();
+  void sendClangVersions(OnlineCoach& coach, const PlayerState& p, const Client& client);
   void sendOnlineCoachVisuals();
   void sendToOnlineCoaches(std::string_view text);
   void sendSaysToCoaches(const std::vector<SayMessage>& says);

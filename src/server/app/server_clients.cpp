@@ -1,5 +1,6 @@
 // ServerApp: everything that arrives from a client (spec 1): the init port, the per-client sockets,
 // the trainer and the online coach ports.
+#include <cstdio>
 #include <cstdlib>
 #include <ostream>
 
@@ -170,6 +171,16 @@ void ServerApp::executePlayer(int index, std::string_view bytes) {
     buffer_.clear();
     buildSenseBody(sim_.state(), sim_.serverParam(), id, buffer_);
     sendToPlayer(index, buffer_.view());
+  }
+  // The core answers (clang (ver MIN MAX)) with (ok clang (ver MIN MAX)); the versions decide what
+  // the player hears of its coach's messages, and its online coach is told them.
+  for (const std::string& reply : r.replies) {
+    int min = 0, max = 0;
+    if (!c || std::sscanf(reply.c_str(), "(ok clang (ver %d %d))", &min, &max) != 2) continue;
+    c->clang_min = min;
+    c->clang_max = max;
+    auto& coach = olcoaches_[static_cast<std::size_t>(sideIndex(id.side))];
+    if (coach) sendClangVersions(*coach, sim_.state().player(id), *c);
   }
   if (r.bye) dropClient(index);
   flushEvents();

@@ -54,9 +54,21 @@ void AuralSensor::deliverAtOnce(const WorldState& world, const std::vector<SayMe
   }
 }
 
+void AuralSensor::coachSay(const WorldState& world, Side coach, std::string_view text, const Deliver& send) {
+  for (const PlayerState& listener : world.players) {
+    if (!listener.enabled || !listener.connected) continue;
+    const PlayerSerializer& dialect = PlayerSerializer::forVersion(listener.version);
+    if (dialect.family() != 7) continue;
+    text_.clear();
+    dialect.coachHear(world.game.time, coach, text, text_);
+    send(listener.id, text_.view());
+  }
+  coach_queued_.push_back({coach, std::string(text)});
+}
+
 void AuralSensor::deliver(const WorldState& world, std::mt19937_64& rng, const Deliver& send) {
   refill();
-  if (queued_.empty()) return;
+  if (queued_.empty() && coach_queued_.empty()) return;
   const int time = world.game.time;
   std::vector<const SayMessage*> candidates;
   for (const PlayerState& listener : world.players) {
@@ -64,6 +76,11 @@ void AuralSensor::deliver(const WorldState& world, std::mt19937_64& rng, const D
     if (PlayerSerializer::forVersion(listener.version).family() == 7) continue;  // heard at once
     auto& capacity = capacity_[static_cast<std::size_t>(listener.id.index())];
     const PlayerSerializer& dialect = PlayerSerializer::forVersion(listener.version);
+    for (const CoachSay& say : coach_queued_) {
+      text_.clear();
+      dialect.coachHear(time, say.side, say.text, text_);
+      send(listener.id, text_.view());
+    }
     for (const SayMessage& say : queued_) {
       if (say.speaker == listener.id) {
         text_.clear();
@@ -100,6 +117,7 @@ void AuralSensor::deliver(const WorldState& world, std::mt19937_64& rng, const D
     }
   }
   queued_.clear();
+  coach_queued_.clear();
 }
 
 }  // namespace pg::server

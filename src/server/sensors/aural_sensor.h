@@ -6,6 +6,7 @@
 #include <array>
 #include <functional>
 #include <random>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -27,7 +28,12 @@ class AuralSensor {
   // Version 7 listeners hear a say at once, in the cycle it was said (rcssserver's v7 audio sender
   // keeps nothing for the next cycle); later versions get it through deliver().
   void deliverAtOnce(const WorldState& world, const std::vector<SayMessage>& says, const Deliver& send);
-  bool hasQueued() const { return !queued_.empty(); }
+  bool hasQueued() const { return !queued_.empty() || !coach_queued_.empty(); }
+
+  // A bare-text say of an online coach before v7 (rcssserver's sendCoachAudio), heard by every
+  // player as (hear TIME online_coach_SIDE "MSG"): by v7 listeners at once (this call), by later
+  // ones with the next cycle's sensors, before the players' says (deliver()).
+  void coachSay(const WorldState& world, Side coach, std::string_view text, const Deliver& send);
 
   // One new cycle: refills capacities, then delivers every queued say that gets through.
   void deliver(const WorldState& world, std::mt19937_64& rng, const Deliver& send);
@@ -36,11 +42,16 @@ class AuralSensor {
   void recoverAll();
 
  private:
+  struct CoachSay {
+    Side side;
+    std::string text;
+  };
   void refill();
   bool audible(const PlayerState& listener, const SayMessage& say) const;
 
   const ServerParam& sp_;
   std::vector<SayMessage> queued_;
+  std::vector<CoachSay> coach_queued_;
   std::array<std::array<int, 2>, kMaxPlayers> capacity_{};  // [listener][0 = teammates, 1 = opponents]
   MessageBuffer text_;
 };

@@ -1,20 +1,28 @@
 #pragma once
-// The trainer's visual `(see_global TIME ...)` in global coordinates: goals, ball, then every enabled
-// player with position, velocity, body and neck angles as truncated integer degrees (and the pointing
-// direction, t/k flags), as rcssserver 19 prints it; and what the coaches hear of a player's say.
+// What the trainer and the online coaches see: `(see_global TIME ...)` in global coordinates (goals,
+// ball, then every enabled player with position, velocity, body and neck angles as truncated integer
+// degrees, and from v8 the pointing direction and t/k flags), the `(ok look TIME ...)` answer, and
+// what they hear of a player's say, as rcssserver 19 prints them for each coach protocol version.
 #include "common/params/server_param.h"
 #include "server/core/world_state.h"
 #include "server/sensors/message_buffer.h"
 
 namespace pg::server {
 
-// `version`: the coach's protocol version (7 <= version < 20).
+// `version`: the coach's protocol version (5 <= version < 20). Before 7 the message is
+// `(see TIME ...)` with long names ((goal r), (ball), (player TEAM UNUM)) and each player's
+// numbers in the order position, body, neck, velocity.
 void buildSeeGlobal(const WorldState& world, const ServerParam& sp, MessageBuffer& out, double version = 19.0);
+
+// An online coach's `(ok look TIME ...)`: the objects of its see_global, but with rcssserver's look
+// sender one family behind (7-12: neither pointing nor flags; 13+: pointing and " t", never " k").
+void buildCoachLook(const WorldState& world, const ServerParam& sp, MessageBuffer& out, double version);
 
 // rcssserver's short player name in coach messages: (p "TEAM" UNUM[ goalie]), without the type.
 void putShortPlayerName(const WorldState& world, const PlayerState& p, MessageBuffer& out);
 
-// What the trainer and the online coaches hear of a player's say: (hear TIME (p "TEAM" UNUM[ goalie]) "MSG").
-void buildCoachHearOfSay(const WorldState& world, const SayMessage& say, MessageBuffer& out);
+// What the trainer and the online coaches hear of a player's say: (hear TIME (p "TEAM" UNUM[ goalie]) "MSG");
+// for an online coach before 7, (hear TIME (player TEAM UNUM) MSG).
+void buildCoachHearOfSay(const WorldState& world, const SayMessage& say, MessageBuffer& out, double version = 19.0);
 
 }  // namespace pg::server
