@@ -1,12 +1,19 @@
 #!/usr/bin/env python3
-"""Drives one scripted player and a trainer through a fixed sequence of commands on a server in synch
-mode and records every message they receive, so that two servers (ours and a real rcssserver 19) can
-be compared message by message.
+"""Drives one scripted player and a trainer (and optionally an online coach) through a fixed sequence
+of commands on a server in synch mode and records every message they receive, so that two servers
+(ours and a real rcssserver 19) can be compared message by message.
 
   server_probe.py record --out FILE [--host H] [--port 6000] [--coach-port 6001] [--version V]
+                         [--olcoach-version W [--olcoach-port 6002]]
   server_probe.py compare A B [--ignore-ports] [--strict]
 
 --version V (7 <= V < 20, default 19) is the protocol version of both the player and the trainer.
+--olcoach-version W adds an online coach of version W for the player's team (COACH_STEPS below): it
+connects after the player's init, turns its eye on (so it gets see_global and, in synch mode, (think),
+which it answers with (done)), asks look/team_names/check_ball, says something before and during
+play_on, tries substitutions that the server refuses, sends one command without its NUL, and at the
+end, after the trainer set before_kick_off, makes one substitution that the server grants and says
+again (the player, which declared its coach-language versions meanwhile, now understands it).
 Below 18 the player does not ask for synch see (it would change its see timing): it gets its see
 messages on rcssserver's send_step/4 visual ticks, whose place in the server's 300 ms window depends
 on the think phase in which the init arrived. `record` prints the see pattern of the first phases and
@@ -64,6 +71,37 @@ STEPS = [
 ]
 
 
+# The online coach's commands by step (index into STEPS, sent after the trainer's and before the
+# player's). "RAW:" sends the command without its terminating NUL. Its say differs by version: before
+# 7 a bare text, from 7 on a freeform message of the coach language.
+SAY = "SAY"
+COACH_STEPS = {
+    0: ["(eye on)", "(team_names)", "(change_player_type 5 2)", "(change_player_type 1 99)", SAY],
+    2: [SAY, "(look)"],
+    4: ["(check_ball)", "(change_player_type 1 1)"],
+    6: ["RAW:(team_names)"],
+    8: ["(unknown_thing)"],
+    22: ["(eye off)"],
+    25: ["(change_player_type 1 1)", "(look)", SAY],
+}
+# The player's commands added when an online coach takes part: it declares the coach-language
+# versions it understands after the coach's first say (which it then heard as unsupported), so
+# that it hears the last one.
+PLAYER_COACH_STEPS = {2: ["(clang (ver 8 8))"]}
+# Appended to STEPS when an online coach takes part: the trainer puts the player in its own half
+# (rcssserver moves a player found in the other half at before_kick_off to a random place) and
+# stops play, so that the coach's last substitution and say are allowed.
+COACH_EXTRA_STEPS = [
+    (["(move (player probe 1) -20 0 0 0 0)", "(move (ball) 0 0 0 0 0)", "(change_mode before_kick_off)"], []),
+    ([], []),
+    ([], []),
+]
+
+
+def coach_say(version):
+    return "(say hello_players)" if float(version) < 7 else '(say (freeform "hello players"))'
+
+
 class Peer:
     """One UDP client; the server answers from a per-client port, which becomes the peer after init."""
 
@@ -73,8 +111,8 @@ class Peer:
         self.sock.settimeout(3.0)
         self.addr = (host, port)
 
-    def send(self, text):
-        self.sock.sendto(text.encode() + b"\0", self.addr)
+    def send(self, text, terminate=True):
+        self.sock.sendto(text.encode() + (b"\0" if terminate else b""), self.addr)
 
     def receive(self):
         data, addr = self.sock.recvfrom(65536)
@@ -89,6 +127,20 @@ class Peer:
             while True:
                 out.append(self.receive())
         except BlockingIOError:
+            pass
+        finally:
+            self.sock.settimeout(3.0)
+        return out
+
+    def reply_to_init(self):
+        """The init reply and what follows it at once (parameters, substitutions so far): everything
+        that arrives within 0.3 s of the first message."""
+        out = [self.receive()]
+        self.sock.settimeout(0.3)
+        try:
+            while True:
+                out.append(self.receive())
+        except socket.timeout:
             pass
         finally:
             self.sock.settimeout(3.0)
@@ -146,8 +198,22 @@ def steps_for(version):
     return [([t for t in trainer], [c for c in player if c != "(synch_see)"]) for trainer, player in STEPS]
 
 
+def coach_until_think(coach, phase):
+    """The coach's messages up to and including its (think)."""
+    out = []
+    while not out or out[-1] != "(think)":
+        try:
+            out.append(coach.receive())
+        except socket.timeout:
+            sys.exit(f"server_probe: the online coach got no (think) for 3 s in phase {phase}")
+    return out
+
+
 def record(args):
     steps = steps_for(args.version)
+    coach = None
+    if args.olcoach_version:
+        steps = steps + COACH_EXTRA_STEPS
     lines = []
     player = Peer(args.host, args.port, "player")
     trainer = Peer(args.host, args.coach_port, "trainer")
@@ -156,12 +222,17 @@ def record(args):
     player.send(f"(init {TEAM} (version {args.version}))")
     phase = 0
     step = -1
+    coach_eye = False  # the coach's eye was on when the server sent this phase's (think)
     while step < len(steps):
         try:
             msg = player.receive()
         except socket.timeout:
             sys.exit(f"server_probe: no message from the server for 3 s in phase {phase}")
         lines.append((phase, "player", msg))
+        if args.olcoach_version and coach is None and msg.startswith("(init "):
+            coach = Peer(args.host, args.olcoach_port, "coach")
+            coach.send(f"(init {TEAM} (version {args.olcoach_version}))")
+            lines += [(phase, "coach", m) for m in coach.reply_to_init()]
         if msg != "(think)":
             continue
         phase += 1
@@ -170,16 +241,38 @@ def record(args):
             break
         trainer_cmds, player_cmds = steps[step]
         lines += [(phase, "trainer", m) for m in trainer.pending()]
+        if coach:
+            got = coach_until_think(coach, phase) if coach_eye else coach.pending()
+            lines += [(phase, "coach", m) for m in got]
         for cmd in trainer_cmds:
             trainer.send(cmd)
             lines += [(phase, "trainer", m) for m in trainer.reply()]
+        if coach:
+            thinking = coach_eye
+            for cmd in COACH_STEPS.get(step, []):
+                if cmd == SAY:
+                    cmd = coach_say(args.olcoach_version)
+                if cmd.startswith("RAW:"):
+                    coach.send(cmd[4:], terminate=False)
+                    continue
+                coach.send(cmd)
+                lines += [(phase, "coach", m) for m in coach.reply()]
+                if cmd in ("(eye on)", "(eye off)"):
+                    coach_eye = cmd == "(eye on)"
+        if coach:
+            player_cmds = player_cmds + PLAYER_COACH_STEPS.get(step, [])
         for cmd in player_cmds:
             player.send(cmd)
         player.send("(done)")
+        if coach and thinking:
+            coach.send("(done)")
     player.send("(bye)")
+    if coach:
+        coach.send("(bye)")
     with open(args.out, "w") as out:
         for phase, who, msg in lines:
-            out.write(f"{phase}\t{who}\t{msg}\n")
+            # A few replies end in a newline (e.g. (ok team_names ...)): written as \\n.
+            out.write(f"{phase}\t{who}\t{msg.replace(chr(10), chr(92) + 'n')}\n")
     print(f"server_probe: {len(lines)} messages in {phase} think phases written to {args.out}")
     if float(args.version) < 18:
         pattern = see_pattern(lines)
@@ -260,27 +353,28 @@ def compare(args):
         for phases in (a, b):
             for msgs in phases.values():
                 msgs[:] = [(who, PORT_ENTRIES.sub(r"(\1 PORT)", msg)) for who, msg in msgs]
-    # What the trainer hears of the player's say travels on its own socket while the player thinks:
-    # which phase's pending read catches it is a matter of timing, so these are compared in order,
-    # apart from the phases.
-    def take_trainer_says(phases):
+    # What the trainer and the online coach hear of the player's say travels on their own sockets
+    # while the player thinks: which phase's pending read catches it is a matter of timing, so these
+    # are compared in order, apart from the phases.
+    def take_says(phases, receiver):
         out = []
         for p in sorted(phases):
             keep = []
             for who, msg in phases[p]:
-                if who == "trainer" and kind(msg) == "hear (p":
+                if who == receiver and kind(msg) in ("hear (p", "hear (player"):
                     out.append(msg)
                 else:
                     keep.append((who, msg))
             phases[p] = keep
         return out
-    says_a, says_b = take_trainer_says(a), take_trainer_says(b)
     same = different = draws = kinds_differ = 0
-    if says_a != says_b:
-        different += 1
-        print(f"trainer hears of the player's say differ:\n  A: {says_a}\n  B: {says_b}")
-    else:
-        same += len(says_a)
+    for receiver in ("trainer", "coach"):
+        says_a, says_b = take_says(a, receiver), take_says(b, receiver)
+        if says_a != says_b:
+            different += 1
+            print(f"what the {receiver} hears of the player's say differs:\n  A: {says_a}\n  B: {says_b}")
+        else:
+            same += len(says_a)
     for phase in sorted(set(a) | set(b)):
         ma, mb = a.get(phase, []), b.get(phase, [])
         ka = [f"{who}:{kind(msg)}" for who, msg in ma]
@@ -327,6 +421,8 @@ def main():
     rec.add_argument("--port", type=int, default=6000)
     rec.add_argument("--coach-port", type=int, default=6001)
     rec.add_argument("--version", default="19", help="protocol version of both clients (7 <= V < 20)")
+    rec.add_argument("--olcoach-version", default=None, help="add an online coach of this protocol version")
+    rec.add_argument("--olcoach-port", type=int, default=6002)
     cmp_ = sub.add_parser("compare")
     cmp_.add_argument("a")
     cmp_.add_argument("b")
