@@ -29,6 +29,8 @@
 #                    left command's players connect first and take the left side
 #   --timeout S      a game that has not ended after S seconds is stopped and counted as failed
 #                    (default 1800)
+#   --no-analyse     do not run reference_stats analyse afterwards (a caller that plays one game at
+#                    a time analyses once at the end)
 # A game whose server did not end normally, or that left no .rcg, is reported and not analysed.
 set -uo pipefail
 # All in one function, parsed before it runs: editing this file cannot disturb a series under way.
@@ -37,7 +39,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 usage="usage: bench/reference/play_games.sh --out DIR --left CMD --right CMD [--games K] [--server PATH] [-- server args...]"
 
 out= left= right= games=10 server= build=$root/build seed=1 team_gap=4 timeout=1800
-left_team=Left right_team=Right
+left_team=Left right_team=Right analyse=1
 orig_args=("$@")
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -52,7 +54,8 @@ while [ $# -gt 0 ]; do
     --seed) seed=${2:?$usage}; shift 2 ;;
     --team-gap) team_gap=${2:?$usage}; shift 2 ;;
     --timeout) timeout=${2:?$usage}; shift 2 ;;
-    --help) sed -n 2,32p "$0"; exit 0 ;;
+    --no-analyse) analyse=0; shift ;;
+    --help) sed -n 2,34p "$0"; exit 0 ;;
     --) shift; break ;;
     *) echo "play_games: unknown option '$1'" >&2; echo "$usage" >&2; exit 2 ;;
   esac
@@ -199,7 +202,7 @@ for i in $(seq "$start_index" "$((done_games + games))"); do
     echo "play_games: $(basename "$dir") failed (kept as $dir.failed-*)" >&2
   fi
 done
-if [ -x "$build/bin/reference_stats" ]; then
+if [ "$analyse" -eq 1 ] && [ -x "$build/bin/reference_stats" ]; then
   "$build/bin/reference_stats" analyse "$out"
 fi
 }

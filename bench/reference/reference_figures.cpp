@@ -31,6 +31,40 @@ void addQuantiles(Figures& out, const std::string& name, const std::vector<doubl
   for (double q : kQuantiles) out.emplace_back(name + ".q" + percent(q), quantile(values, q));
 }
 
+// Upper bounds of the kick-speed bins (the last one is open).
+constexpr std::array<double, 6> kSpeedBins{0.5, 1.0, 1.5, 2.0, 2.5, std::numeric_limits<double>::infinity()};
+
+std::string speedBinName(std::size_t b) {
+  const auto one = [](double v) {
+    const int tenths = static_cast<int>(std::lround(v * 10));
+    return std::to_string(tenths / 10) + "." + std::to_string(tenths % 10);
+  };
+  const double lo = b == 0 ? 0.0 : kSpeedBins[b - 1];
+  return b + 1 < kSpeedBins.size() ? one(lo) + "-" + one(kSpeedBins[b]) : ">" + one(lo);
+}
+
+void addSpeeds(Figures& out, const std::string& name, const std::vector<double>& values) {
+  double sum = 0;
+  for (double v : values) sum += v;
+  out.emplace_back(name + ".mean", values.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                  : sum / static_cast<double>(values.size()));
+  addQuantiles(out, name, values);
+}
+
+// The ball's speed in the record of each step in which at least one kick took place: the speed the
+// kick (or kicks) gave it, after that step's movement and decay, as the log shows it. A step in
+// which two players kicked is one ball and one value.
+std::vector<double> kickSpeeds(const pg::server::RcgLog& log, const std::vector<Touch>& touches) {
+  std::vector<double> out;
+  std::size_t last_show = log.shows.size();
+  for (const Touch& t : touches) {
+    if (!t.kick || t.show == last_show) continue;
+    last_show = t.show;
+    out.push_back(std::hypot(t.bvx, t.bvy));
+  }
+  return out;
+}
+
 }  // namespace
 
 double quantile(std::vector<double> values, double q) {
@@ -201,16 +235,17 @@ Figures figuresOf(const pg::server::RcgLog& log) {
   both("tackle_commands", tackle_commands);
   both("yellow_cards", yellow);
   both("red_cards", red);
-  double fouls = 0;
-  for (const auto& [name, n] : mode_changes)
-    if (name.rfind("mode.foul_", 0) == 0) fouls += n;
-  out.emplace_back("fouls", fouls);
+  // Fouls called (foul_charge_l / foul_push_l: committed by the left team).
+  std::array<int, 2> fouls{};
+  for (const auto& [time, m] : log.playmodes)
+    if (m.rfind("foul_", 0) == 0) ++fouls[m.ends_with("_l") ? 0 : 1];
+  both("fouls", fouls);
   out.emplace_back("mode_changes", changes);
   for (const auto& [name, n] : mode_changes) out.emplace_back(name, n);
 
   // Positions over the cycles of play (the first record of each time in play_on).
   std::array<std::vector<double>, 2> goalie_x;
-  std::vector<double> ball_x;
+  std::vector<double> ball_x, ball_speed;
   int play_on_cycles = 0;
   int last_time = -1;
   for (std::size_t i = 0; i < log.shows.size(); ++i) {
@@ -220,6 +255,7 @@ Figures figuresOf(const pg::server::RcgLog& log) {
     if (modes[i] != "play_on") continue;
     ++play_on_cycles;
     ball_x.push_back(f.bx);  // the left team's frame (it attacks +x)
+    ball_speed.push_back(std::hypot(f.bvx, f.bvy));
     for (const pg::server::ShowPlayer& p : f.players) {
       if (p.unum <= 0 || !(p.state & bits::kGoalie)) continue;
       const bool left = p.side == Side::Left;
@@ -230,6 +266,19 @@ Figures figuresOf(const pg::server::RcgLog& log) {
   addQuantiles(out, "goalie_x.l", goalie_x[0]);
   addQuantiles(out, "goalie_x.r", goalie_x[1]);
   addQuantiles(out, "ball_x", ball_x);
+  addSpeeds(out, "ball_speed", ball_speed);
+  // The ball's speed as kicks leave it: mean, quantiles, and its distribution in bins of 0.5
+  // (ball_speed_max is 3) as the share of the game's kick steps in each.
+  const std::vector<double> kick_speeds = kickSpeeds(log, touches);
+  addSpeeds(out, "kick_speed", kick_speeds);
+  for (std::size_t b = 0; b < kSpeedBins.size(); ++b) {
+    const double lo = b == 0 ? 0.0 : kSpeedBins[b - 1];
+    int in = 0;
+    for (double v : kick_speeds) in += (v >= lo && v < kSpeedBins[b]) ? 1 : 0;
+    out.emplace_back("kick_speed.share." + speedBinName(b),
+                     kick_speeds.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                         : in / static_cast<double>(kick_speeds.size()));
+  }
 
   // The paper's possession episodes.
   const std::vector<SideEpisode> episodes = episodesOf(log);

@@ -257,13 +257,13 @@ int compare(const fs::path& a_dir, const fs::path& b_dir) {
   std::printf("A = %s (%zu games), B = %s (%zu games)\n", a_dir.string().c_str(), a->games.size(),
               b_dir.string().c_str(), b->games.size());
   std::printf("mean over games with the 95 %% Student t interval; Welch's t test of B - A (two-sided p);\n"
-              "'out' marks a B mean outside A's interval\n");
+              "'out' marks a B mean outside A's interval, '**' a difference at the 1 %% level (p < 0.01)\n");
   std::printf("%-26s %9s %21s %9s %21s %8s %8s %s\n", "figure", "A mean", "A 95 %", "B mean", "B 95 %", "t",
               "p", "");
   std::vector<std::string> names = a->names;
   for (const std::string& n : b->names)
     if (!a->values.count(n)) names.push_back(n);
-  int outside = 0, zero = 0;
+  int outside = 0, zero = 0, significant = 0;
   for (const std::string& name : names) {
     const auto values = [&](const Pairing& p) {
       const auto it = p.values.find(name);
@@ -279,11 +279,15 @@ int compare(const fs::path& a_dir, const fs::path& b_dir) {
     const auto w = pg::reference::welch(sb, sa);
     const bool out = !(sb.mean >= sa.low && sb.mean <= sa.high);
     outside += out ? 1 : 0;
-    std::printf("%-26s %9.3f [%8.3f,%9.3f] %9.3f [%8.3f,%9.3f] %8.2f %8.4f %s\n", name.c_str(), sa.mean, sa.low,
-                sa.high, sb.mean, sb.low, sb.high, w.t, w.p, out ? "out" : "");
+    const bool differs = w.p < 0.01;  // the difference is significant at the 1 % level
+    significant += differs ? 1 : 0;
+    std::printf("%-26s %9.3f [%8.3f,%9.3f] %9.3f [%8.3f,%9.3f] %8.2f %8.4f %s%s\n", name.c_str(), sa.mean, sa.low,
+                sa.high, sb.mean, sb.low, sb.high, w.t, w.p, out ? "out" : "", differs ? " **" : "");
   }
   std::printf("%d of %zu figures of B lie outside A's interval (%d figures, 0 in every game of both, not shown)\n",
               outside, names.size() - zero, zero);
+  std::printf("%d of the %zu figures differ at the 1 %% level (Welch p < 0.01, marked **)\n", significant,
+              names.size() - zero);
   std::printf("A: %s\nB: %s\n", scorerShares(*a).c_str(), scorerShares(*b).c_str());
   return 0;
 }

@@ -228,3 +228,87 @@ TEST(ReferenceFigures, ATeamThatStoppedSendingCommandsIsFound) {
 
 }  // namespace
 }  // namespace pg::reference
+
+namespace pg::reference {
+namespace {
+
+// The ball's speed over the cycles of play and as kicks leave it, on rcssserver 19's agent2d game.
+// The expected values were computed from the file's text by a separate script: |(vx, vy)| of the
+// ball of the first record of each time in play_on (407 values), and of every record in which a
+// player's state has the kick bit without the kick fault bit (108 records: 4 of the 112 kicks were
+// made by two players in the same step); quantiles by linear interpolation.
+TEST(ReferenceFigures, Agent2dBallAndKickSpeeds) {
+  const auto f = asMap(figuresOf(agent2d()));
+  EXPECT_NEAR(f.at("ball_speed.mean"), 0.8754641215, 1e-8);
+  EXPECT_NEAR(f.at("ball_speed.q10"), 0.4156892628, 1e-8);
+  EXPECT_NEAR(f.at("ball_speed.q50"), 0.6641649193, 1e-8);
+  EXPECT_NEAR(f.at("ball_speed.q90"), 1.949977833, 1e-8);
+  EXPECT_NEAR(f.at("kick_speed.mean"), 0.7903341614, 1e-8);
+  EXPECT_NEAR(f.at("kick_speed.q25"), 0.516886532, 1e-8);
+  EXPECT_NEAR(f.at("kick_speed.q50"), 0.6801536222, 1e-8);
+  EXPECT_NEAR(f.at("kick_speed.q75"), 0.8064070867, 1e-8);
+  // 27, 64, 7, 2, 4 and 4 of the 108 kick steps in the bins of 0.5 up to 2.5 and above.
+  EXPECT_NEAR(f.at("kick_speed.share.0.0-0.5"), 27.0 / 108, 1e-12);
+  EXPECT_NEAR(f.at("kick_speed.share.0.5-1.0"), 64.0 / 108, 1e-12);
+  EXPECT_NEAR(f.at("kick_speed.share.1.0-1.5"), 7.0 / 108, 1e-12);
+  EXPECT_NEAR(f.at("kick_speed.share.1.5-2.0"), 2.0 / 108, 1e-12);
+  EXPECT_NEAR(f.at("kick_speed.share.2.0-2.5"), 4.0 / 108, 1e-12);
+  EXPECT_NEAR(f.at("kick_speed.share.>2.5"), 4.0 / 108, 1e-12);
+  EXPECT_EQ(f.at("fouls"), 0);
+  EXPECT_EQ(f.at("yellow_cards"), 0);
+}
+
+// Fouls by the side that committed them, cards once per player (rcssserver keeps the card bit in
+// every later record), and one kick speed for a step in which two players kicked.
+TEST(ReferenceFigures, FoulsCardsAndKickSpeedsOfHandMadeRecords) {
+  namespace bits = server::player_state_bits;
+  server::RcgLog log;
+  log.version = 5;
+  const auto frame = [](int t, double bvx, double bvy) {
+    server::ShowFrame f;
+    f.time = t;
+    f.bvx = bvx;
+    f.bvy = bvy;
+    f.players[0].side = Side::Left;
+    f.players[0].unum = 2;
+    f.players[1].side = Side::Right;
+    f.players[1].unum = 5;
+    return f;
+  };
+  log.playmodes = {{1, "play_on"}, {3, "foul_charge_l"}, {4, "free_kick_r"}, {5, "play_on"},
+                   {6, "foul_push_r"}};
+  log.playmode_shows = {0, 2, 3, 4, 5};
+  auto f1 = frame(1, 0.3, 0.4);  // left 2 and right 5 kick in the same step: speed 0.5
+  f1.players[0].state = bits::kKick;
+  f1.players[1].state = bits::kKick;
+  auto f2 = frame(2, 0.0, 0.0);
+  auto f3 = frame(3, 0.0, 0.0);  // left 2 tackled and got a yellow card
+  f3.players[0].state = bits::kYellowCard;
+  auto f4 = frame(4, 0.0, 0.0);
+  f4.players[0].state = bits::kYellowCard;
+  auto f5 = frame(5, 1.2, -1.6);  // right 5 kicks the free kick: speed 2.0
+  f5.players[0].state = bits::kYellowCard;
+  f5.players[1].state = bits::kKick;
+  auto f6 = frame(6, 0.0, 0.0);
+  f6.players[0].state = bits::kYellowCard | bits::kRedCard;
+  log.shows = {f1, f2, f3, f4, f5, f6};
+  const auto f = asMap(figuresOf(log));
+  EXPECT_EQ(f.at("fouls"), 2);
+  EXPECT_EQ(f.at("fouls.l"), 1);
+  EXPECT_EQ(f.at("fouls.r"), 1);
+  EXPECT_EQ(f.at("mode.foul_charge"), 1);
+  EXPECT_EQ(f.at("mode.foul_push"), 1);
+  EXPECT_EQ(f.at("yellow_cards.l"), 1);
+  EXPECT_EQ(f.at("red_cards.l"), 1);
+  EXPECT_EQ(f.at("yellow_cards.r"), 0);
+  EXPECT_EQ(f.at("kicks"), 3);
+  EXPECT_DOUBLE_EQ(f.at("kick_speed.mean"), 1.25);  // (0.5 + 2.0) / 2: two kick steps
+  EXPECT_DOUBLE_EQ(f.at("kick_speed.share.0.5-1.0"), 0.5);
+  EXPECT_DOUBLE_EQ(f.at("kick_speed.share.2.0-2.5"), 0.5);
+  EXPECT_DOUBLE_EQ(f.at("kick_speed.share.0.0-0.5"), 0.0);
+  // Cycles 1, 2 and 5 are play_on: speeds 0.5, 0 and 2.
+  EXPECT_NEAR(f.at("ball_speed.mean"), 2.5 / 3, 1e-12);
+}
+
+}  // namespace
+}  // namespace pg::reference
