@@ -36,7 +36,7 @@ while [ $# -gt 0 ]; do
     --build) build=${2:?$usage}; pass+=(--build "$2"); shift 2 ;;
     --left-team|--right-team|--seed|--team-gap|--timeout) pass+=("$1" "${2:?$usage}"); shift 2 ;;
     --compare-only) compare_only=1; shift ;;
-    --help) sed -n 2,24p "$0"; exit 0 ;;
+    --help) sed -n 2,22p "$0"; exit 0 ;;
     --) shift; break ;;
     *) echo "peer_games: unknown option '$1'" >&2; echo "$usage" >&2; exit 2 ;;
   esac
