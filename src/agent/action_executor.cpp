@@ -26,6 +26,8 @@ struct Executor {
   BodyCommand operator()(const intent::InterceptBall& i) const {
     if (i.goalie_close)
       if (auto close = skills::uvaGoalieInterceptClose(wm)) return *close;
+    // UvA's goalkeeper has its own close intercept (above) instead of interceptClose.
+    if (settings.uva_intercept) return skills::uvaIntercept(wm, !i.goalie_close, i.max_power);
     return skills::intercept(wm, i.urgent ? skills::StaminaBudget::unlimited() : chase(), i.max_power);
   }
   BodyCommand operator()(const intent::Pass& p) const {

@@ -17,6 +17,8 @@ struct ExecutionSettings {
   bool uva_kick = false;
   // Base-team profile: the head always on the ball, no change_view (look = uva).
   bool uva_look = false;
+  // Base-team profile: UvA's intercept (BasicPlayer::intercept; intercept = uva).
+  bool uva_intercept = false;
 };
 
 BodyCommand bodyCommandFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings);

@@ -38,6 +38,7 @@ PlayerAgent::PlayerAgent(PlayerOptions options, FormationSet formations, std::ui
   execution_.pass = skills::PassKick{options_.base.pass_end_speed, options_.base.lead_passes};
   execution_.uva_kick = options_.base.uva_kick;
   execution_.uva_look = options_.base.uva_look;
+  execution_.uva_intercept = options_.base.uva_intercept;
   if (options_.base.uva_stamina) {
     // UvA's deMeer5 keeps no stamina in reserve; its own thresholds are in the decision.
     execution_.positioning_reserve = 0.0;

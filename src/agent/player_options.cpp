@@ -72,7 +72,8 @@ po::options_description describe(PlayerOptions& o) {
       ("kick-skill", po::value<std::string>(), "kicks: uva (UvA's one-cycle kickTo) or planner")
       ("look", po::value<std::string>(), "head and view: uva (head on the ball, normal view) or passgrad")
       ("stamina", po::value<std::string>(), "stamina reserves: uva (none) or passgrad")
-      ("pass-learners", po::value<std::string>(), "the formation's learners pass (formation) or nobody (none)");
+      ("pass-learners", po::value<std::string>(), "the formation's learners pass (formation) or nobody (none)")
+      ("intercept", po::value<std::string>(), "going for the ball: uva (UvA's intercept) or passgrad");
   return d;
 }
 
@@ -134,9 +135,10 @@ std::optional<std::string> applyBaseTeamChoices(const po::variables_map& vm, Bas
   const std::pair<const char*, std::pair<const char*, const char*>> choices[] = {
       {"strategy", {"demeer5", "passgrad"}},       {"strategic-position", {"uva", "passgrad"}},
       {"kick-skill", {"uva", "planner"}},          {"look", {"uva", "passgrad"}},
-      {"stamina", {"uva", "passgrad"}},            {"pass-learners", {"formation", "none"}}};
+      {"stamina", {"uva", "passgrad"}},            {"pass-learners", {"formation", "none"}},
+      {"intercept", {"uva", "passgrad"}}};
   bool* const flags[] = {&base.demeer5, &base.uva_strategic_position, &base.uva_kick,
-                         &base.uva_look, &base.uva_stamina, &base.learners_pass};
+                         &base.uva_look, &base.uva_stamina, &base.learners_pass, &base.uva_intercept};
   for (std::size_t i = 0; i < std::size(choices); ++i) {
     const auto& [name, values] = choices[i];
     if (const auto v = stringOption(vm, name)) {
@@ -185,7 +187,8 @@ const std::vector<std::string>& profileSettingNames() {
   static const std::vector<std::string> names = {
       "known-player-confidence", "pass-candidates", "goalie-catches-teammates-ball", "formations",
       "possession-shift", "max-x-to-ball-when-ours", "pass-end-speed", "lead-passes", "ghost-removal",
-      "strategy", "strategic-position", "kick-skill", "look", "stamina", "pass-learners", "ball-known-confidence"};
+      "strategy", "strategic-position", "kick-skill", "look", "stamina", "pass-learners", "ball-known-confidence",
+      "intercept"};
   return names;
 }
 

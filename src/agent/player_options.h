@@ -29,6 +29,7 @@ struct BaseTeamSettings {
   bool uva_strategic_position = false;  // strategic-position = uva or passgrad
   bool uva_kick = false;                // kick-skill = uva or planner
   bool uva_look = false;                // look = uva or passgrad
+  bool uva_intercept = false;           // intercept = uva or passgrad
   bool uva_stamina = false;             // stamina = uva (no reserves) or passgrad
   bool learners_pass = true;            // pass-learners = formation or none
   double ball_known_confidence = 0.85;  // the ball's position is acted on from this confidence on

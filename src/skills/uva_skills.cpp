@@ -147,6 +147,141 @@ BodyCommand uvaKickTo(const WorldModel& wm, const Vec2& target, double end_speed
   return kickBallCloseToBody(v, wm, 0.0);
 }
 
+namespace {
+
+// UvA's getPowerForDash: the power that covers the along-body part of `to_target` in `cycles`
+// cycles (getFirstSpeedFromDist with the server's player_decay, at most player_speed_max, less the
+// speed we already have along the body), with the server's default dash_power_rate, as UvA computes
+// it, clipped to the powers the server takes.
+double uvaPowerForDash(const WorldModel& wm, const Vec2& to_target, int cycles) {
+  const Self& self = wm.self();
+  const ServerParam& sp = wm.serverParam();
+  const double along = rotated(to_target, -self.body).x();
+  const int n = std::max(cycles, 1);
+  const double decay = sp.player_decay;
+  double speed = along * (1.0 - decay) / (1.0 - std::pow(decay, n));
+  speed = std::min(speed, sp.player_speed_max);
+  speed -= rotated(self.vel, -self.body).x();
+  const double power = speed / (sp.dash_power_rate * std::max(self.effort, 1e-6));
+  return std::clamp(power, std::max(sp.minpower, sp.min_dash_power), std::min(sp.maxpower, sp.max_dash_power));
+}
+
+// Our position after `n` cycles without a command (UvA: predictPosAfterNrCycles(agent, n, 0)).
+Vec2 driftedPosition(const Self& self, int n, double decay) {
+  Vec2 pos = self.pos, vel = self.vel;
+  for (int i = 0; i < n; ++i) {
+    pos += vel;
+    vel *= decay;
+  }
+  return pos;
+}
+
+// UvA's predictCommandToMoveToPos for the agent (predictCommandTurnTowards, then getPowerForDash):
+// turn only when the body line misses the target by more than 0.9 (under 10 m), 2 (under 20 m) or
+// 3 (beyond) times the kickable distance, or when the target lies behind and further than 2.5 m;
+// else dash along the body so as to arrive in `cycles` cycles. (UvA's other turn condition,
+// |angle| > player_when_to_turn, compares a constant 180 by operator precedence and always holds.)
+BodyCommand uvaMoveToPos(const WorldModel& wm, const Vec2& target, int cycles) {
+  const Self& self = wm.self();
+  const ServerParam& sp = wm.serverParam();
+  const double kick_dist = self.kickableArea(sp);
+  const Vec2 pred = driftedPosition(self, std::min(cycles, 4), self.type.player_decay);
+  const Vec2 heading = polar(1.0, self.body);
+  const Vec2 rel = target - pred;
+  const double off_line = std::fabs(heading.x() * rel.y() - heading.y() * rel.x());
+  const double angle = (directionOf(rel) - self.body).degrees();
+  const double dist = (self.pos - target).norm();
+  const double ratio = dist > 20.0 ? 3.0 : (dist > 10.0 ? 2.0 : 0.9);
+  if (off_line > ratio * kick_dist || (rel.norm() > 2.5 && std::fabs(angle) > 90.0))
+    return BodyCommand::turn(turnMomentFor(angle, self, sp));
+  const double power = uvaPowerForDash(wm, target - self.pos, cycles);
+  if (std::fabs(power) < 1e-9) return BodyCommand::none();
+  return BodyCommand::dash(power, 0.0);
+}
+
+// The heading UvA wants when it gets the ball (interceptClose): towards +x, or at the opponent goal
+// when far up front (x > PENALTY_X - 5).
+AngleDeg uvaInterceptHeading(const Self& self) {
+  if (self.pos.x() > ServerParam::kPitchLength / 2 - 16.5 - 5.0)
+    return directionOf(Vec2(ServerParam::kPitchLength / 2, 0.0) - self.pos);
+  return AngleDeg(0.0);
+}
+
+// The close part of UvA's interceptClose that matters when the ball is two cycles away or less: an
+// opponent within 3 m and one dash along the body bringing the ball within 0.95 of the kickable
+// distance (to beside the ball, not into it): that dash; else, if a turn to the wanted heading still leaves the ball's next position
+// within 0.8 of it: the turn (the ball then comes to the side); else that one dash. (UvA's deliberate
+// collision and its turn-plus-stop sequences are not modelled.)
+std::optional<BodyCommand> uvaInterceptClose(const WorldModel& wm) {
+  const Self& self = wm.self();
+  const ServerParam& sp = wm.serverParam();
+  const double kick_dist = self.kickableArea(sp);
+  const Vec2 ball_next = wm.ballPositionIn(1);
+  const Vec2 self_next = self.pos + self.vel;
+  bool opponent_close = false;
+  for (const Player* o : wm.opponents())
+    if (o->confidence(wm.cycle()) > 0.0 && (o->pos - self.pos).norm() < 3.0) opponent_close = true;
+  // One dash to where the body line meets the circle of radius player_size + ball_size +
+  // kickable_margin / 6 around the ball's next position (the point further up the pitch first, then
+  // the other), else one dash at the ball's next position: whichever ends within 0.95 of the
+  // kickable distance (UvA: "dash 1x possible at s1 / s2 / (special)").
+  const auto reaches = [&](double power) {
+    const Vec2 accel = polar(power * self.type.dash_power_rate * self.effort, self.body);
+    return std::fabs(power) > 1e-9 && (self_next + accel - ball_next).norm() < 0.95 * kick_dist;
+  };
+  std::optional<BodyCommand> dash;
+  const Vec2 heading = polar(1.0, self.body);
+  const double radius = self.type.player_size + sp.ball_size + sp.kickable_margin / 6.0;
+  const Vec2 from_ball = self_next - ball_next;
+  const double b_half = heading.dot(from_ball);
+  const double disc = b_half * b_half - (from_ball.squaredNorm() - radius * radius);
+  if (disc >= 0.0) {
+    Vec2 s1 = self_next + heading * (-b_half - std::sqrt(disc));
+    Vec2 s2 = self_next + heading * (-b_half + std::sqrt(disc));
+    if (s2.x() > s1.x()) std::swap(s1, s2);
+    for (const Vec2& s_point : {s1, s2}) {
+      const double power = uvaPowerForDash(wm, s_point - self.pos, 1);
+      if (reaches(power)) {
+        dash = BodyCommand::dash(power, 0.0);
+        break;
+      }
+    }
+  }
+  if (!dash) {
+    const double power = uvaPowerForDash(wm, ball_next - self.pos, 1);
+    if (reaches(power)) dash = BodyCommand::dash(power, 0.0);
+  }
+  if (opponent_close && dash) return dash;
+  const double turn_by = (uvaInterceptHeading(self) - self.body).degrees();
+  // (Also a turn by nothing when already headed so: UvA then sends a turn of about 0 and lets the ball come.)
+  if ((self_next - ball_next).norm() < 0.8 * kick_dist) return BodyCommand::turn(turnMomentFor(turn_by, self, sp));
+  return dash;
+}
+
+}  // namespace
+
+BodyCommand uvaIntercept(const WorldModel& wm, bool close_part, double max_power) {
+  if (wm.ballKickable()) return BodyCommand::none();
+  const Self& self = wm.self();
+  const ServerParam& sp = wm.serverParam();
+  const InterceptResult r = wm.selfIntercept();
+  const int cycles = r.cycles >= 0 ? r.cycles : kInterceptHorizon;
+  const Vec2 target = r.cycles >= 0 ? r.ball_pos : wm.ballPositionIn(kInterceptHorizon);
+  BodyCommand cmd = BodyCommand::none();
+  if (close_part && cycles < 3) {
+    if (auto close = uvaInterceptClose(wm)) cmd = *close;
+  }
+  if (cmd.empty()) {
+    // Already (nearly) where the ball will be: UvA does not move and turns to body angle 0.
+    if ((driftedPosition(self, std::min(cycles, 4), self.type.player_decay) - target).norm() < 0.5)
+      return turnBodyTo(wm, self.pos + self.vel + polar(1.0, AngleDeg(0.0)));
+    cmd = uvaMoveToPos(wm, target, cycles);
+  }
+  // deMeer5's tired chase sets the dash power outright (30 * recovery).
+  if (cmd.kind == BodyCommand::Kind::Dash && max_power < sp.max_dash_power) cmd.power = max_power;
+  return cmd;
+}
+
 std::optional<BodyCommand> uvaGoalieInterceptClose(const WorldModel& wm) {
   const Self& self = wm.self();
   const ServerParam& sp = wm.serverParam();

@@ -83,5 +83,81 @@ TEST(UvaSkills, AShotAtFullSpeedIsOneFullPowerKickWhenTheBallLiesWell) {
   EXPECT_TRUE(uvaKickTo(sceneWithBall(3.0, 0.0, 0.0, false), target, 3.0).empty());
 }
 
+// We stand at `at` facing +x, no player type but the default, the ball seen at (dist, dir) moving
+// by (dist_chg, dir_chg); an opponent seen at (opp_dist, opp_dir) when opp_dist > 0.
+WorldModel fieldPlayerScene(const Vec2& at, double dist, double dir, double dist_chg, double dir_chg,
+                            double opp_dist = 0.0, double opp_dir = 0.0, double stamina = 8000.0) {
+  WorldModel wm("Alpha");
+  wm.applyInit({false, Side::Left, 7, PlayMode::PlayOn});
+  wm.applyServerParam(ServerParam{});
+  BodySense body;
+  body.time = 1;
+  body.stamina = stamina;
+  body.effort = 1.0;
+  wm.applyBodySense(body);
+  VisualObservation see;
+  see.time = 1;
+  const Vec2 to_centre = Vec2(0, 0) - at;
+  see.landmarks.push_back({0, to_centre.norm(), directionOf(to_centre).degrees(), 0.0, 0.0});  // (f c)
+  see.lines.push_back({1, 52.5 - at.x(), 90.0});                                              // (l r) ahead
+  see.ball = SeenBall{dist, dir, dist_chg, dir_chg, false};
+  if (opp_dist > 0.0) {
+    SeenPlayer p;
+    p.team = "Beta";
+    p.unum = 9;
+    p.dist = opp_dist;
+    p.dir = opp_dir;
+    p.dist_chg = 0.0;
+    p.dir_chg = 0.0;
+    p.body_dir = 180.0;
+    p.head_dir = 180.0;
+    see.players.push_back(p);
+  }
+  wm.applySee(see);
+  return wm;
+}
+
+TEST(UvaSkills, TheInterceptDashesAlongTheBodyUnlessTheBodyLineMissesThePointByTwoKickableDistances) {
+  // A ball at rest 12 m away, 9.5 deg off the body: the body line passes 2.0 m from it, within
+  // 2 * 1.085 m (UvA's ratio for 10-20 m): UvA dashes straight on (predictCommandTurnTowards does not
+  // turn), at full power since it is far. Our own intercept (passgrad) dashes sideways at it instead.
+  const WorldModel near_line = fieldPlayerScene(Vec2(-10, 0), 12.0, 9.5, 0.0, 0.0);
+  const BodyCommand uva = uvaIntercept(near_line);
+  ASSERT_EQ(uva.kind, BodyCommand::Kind::Dash);
+  EXPECT_DOUBLE_EQ(uva.dir, 0.0);
+  EXPECT_DOUBLE_EQ(uva.power, 100.0);
+  const BodyCommand ours = intercept(near_line);
+  ASSERT_EQ(ours.kind, BodyCommand::Kind::Dash);
+  EXPECT_GT(std::fabs(ours.dir), 5.0);
+  // 15 deg off: the line misses it by 3.1 m > 2.17 m: a turn towards it first.
+  const BodyCommand off = uvaIntercept(fieldPlayerScene(Vec2(-10, 0), 12.0, 15.0, 0.0, 0.0));
+  ASSERT_EQ(off.kind, BodyCommand::Kind::Turn);
+  EXPECT_GT(off.power, 10.0);
+  // deMeer5's tired chase: every dash at 30 * recovery.
+  const BodyCommand tired = uvaIntercept(near_line, true, 30.0);
+  ASSERT_EQ(tired.kind, BodyCommand::Kind::Dash);
+  EXPECT_DOUBLE_EQ(tired.power, 30.0);
+}
+
+TEST(UvaSkills, ABallThatComesIntoReachIsAwaitedTurnedToTheKickHeadingUnlessAnOpponentIsClose) {
+  // Up front at (40, 10), facing +x: the ball 1.6 m ahead rolls at us at 0.9 m/cycle and will be
+  // 0.7 m away next cycle without our moving (within 0.8 * 1.085 m). UvA's interceptClose turns the
+  // body towards the opponent goal (-38.7 deg) and lets it come: the ball arrives beside the body.
+  const WorldModel up_front = fieldPlayerScene(Vec2(40, 10), 1.6, 0.0, -0.9, 0.0);
+  const BodyCommand turn = uvaIntercept(up_front);
+  ASSERT_EQ(turn.kind, BodyCommand::Kind::Turn);
+  EXPECT_NEAR(turn.power, directionOf(Vec2(52.5, 0) - up_front.self().pos).degrees(), 3.0);
+  // At (-10, 0) the heading wanted is +x, which we have: a turn by about nothing, no dash.
+  const BodyCommand wait = uvaIntercept(fieldPlayerScene(Vec2(-10, 0), 1.6, 0.0, -0.9, 0.0));
+  ASSERT_EQ(wait.kind, BodyCommand::Kind::Turn);
+  EXPECT_LT(std::fabs(wait.power), 1.0);
+  // An opponent 2 m away: one dash that takes the ball's next position into reach.
+  const BodyCommand dash = uvaIntercept(fieldPlayerScene(Vec2(40, 10), 1.6, 0.0, -0.9, 0.0, 2.0, 30.0));
+  ASSERT_EQ(dash.kind, BodyCommand::Kind::Dash);
+  EXPECT_GT(dash.power, 0.0);
+  // The goalkeeper's variant has no such close part (its own interceptCloseGoalie comes first).
+  EXPECT_NE(uvaIntercept(up_front, false).kind, BodyCommand::Kind::Turn);
+}
+
 }  // namespace
 }  // namespace pg::skills

@@ -64,8 +64,8 @@ const std::vector<SettingGroup>& profileSettingGroups() {
       {"possession_shift", {"possession-shift", "max-x-to-ball-when-ours"}, {}},
       {"pass_kick", {"pass-end-speed", "lead-passes"}, {}},
       {"ghost_removal", {"ghost-removal"}, {}},
-      // UvA's own decision rules, strategic positions, kick, look and stamina (uva2003-demeer5.conf).
-      {"base_rules", {"strategy", "strategic-position", "kick-skill", "look", "stamina"}, {}},
+      // UvA's own decision rules, strategic positions, kick, look, stamina and intercept (uva2003-demeer5.conf).
+      {"base_rules", {"strategy", "strategic-position", "kick-skill", "look", "stamina", "intercept"}, {}},
   };
   return groups;
 }
