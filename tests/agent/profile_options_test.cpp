@@ -66,6 +66,11 @@ TEST(Profiles, Uva2003IsUvasOwnTeamPlusTheLearners) {
   EXPECT_EQ(paper.base.uva_kick, own.base.uva_kick);
   EXPECT_EQ(paper.base.uva_look, own.base.uva_look);
   EXPECT_EQ(paper.base.uva_stamina, own.base.uva_stamina);
+  // UvA's intercept in both; passgrad keeps ours; the command line can choose either.
+  EXPECT_TRUE(own.base.uva_intercept);
+  EXPECT_EQ(paper.base.uva_intercept, own.base.uva_intercept);
+  EXPECT_FALSE(ok(parseWith({"--profile", "passgrad"})).base.uva_intercept);
+  EXPECT_FALSE(ok(parseWith({"--profile", "uva2003-demeer5", "--intercept", "passgrad"})).base.uva_intercept);
   EXPECT_DOUBLE_EQ(paper.base.known_player_confidence, own.base.known_player_confidence);
   EXPECT_DOUBLE_EQ(own.base.ball_known_confidence, 0.90);  // UvA's ball_conf_thr
   EXPECT_DOUBLE_EQ(paper.base.ball_known_confidence, own.base.ball_known_confidence);
