@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "experiment/util/files.h"
+#include "result_rows.h"
 #include "temp_dir.h"
 
 namespace pg::experiment::testing {
@@ -154,24 +155,6 @@ inline std::map<std::string, JobOutcome> runJobs(const StandInSlurm& slurm, cons
   return by_key;
 }
 
-// The rows of a results file without the wall-clock column, sorted.
-inline std::string rowsWithoutWallTime(const fs::path& csv) {
-  std::istringstream in(readTextFile(csv));
-  std::vector<std::string> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-    if (cells.size() > 7) cells.erase(cells.begin() + 7);  // wall_seconds
-    std::string row;
-    for (const auto& cell : cells) row += cell + ",";
-    rows.push_back(row);
-  }
-  std::sort(rows.begin(), rows.end());
-  std::string text;
-  for (const auto& row : rows) text += row + "\n";
-  return text;
-}
 
 inline std::string withoutPath(std::string text, const std::string& path) {
   for (auto at = text.find(path); at != std::string::npos; at = text.find(path, at)) text.replace(at, path.size(), "RUN");

@@ -17,11 +17,14 @@
 #include "experiment/series/table1_series.h"
 #include "experiment/util/files.h"
 #include "fake_settings.h"
+#include "result_rows.h"
 #include "temp_dir.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
 namespace {
+
+using testing::rowsWithoutWallTime;
 
 TEST(GameSlots, NeverLendMoreThanTheirCount) {
   GameSlots slots(3);
@@ -106,24 +109,6 @@ std::pair<LearningConfig, std::vector<PlannedEvaluation>> fakeTable1(const fs::p
   return {learning, evaluations};
 }
 
-// The result rows without their wall-clock column, sorted (parallel games append in the order they end).
-std::string rowsWithoutWallTime(const fs::path& csv) {
-  std::istringstream in(readTextFile(csv));
-  std::vector<std::string> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-    if (cells.size() > 7) cells.erase(cells.begin() + 7);  // wall_seconds
-    std::string row;
-    for (const auto& cell : cells) row += cell + ",";
-    rows.push_back(row);
-  }
-  std::sort(rows.begin(), rows.end());
-  std::string text;
-  for (const auto& row : rows) text += row + "\n";
-  return text;
-}
 
 TEST(Table1Series, EvaluationsBesideTheLearningGiveTheResultsOfATable1InOrder) {
   const TempDir dir;
