@@ -8,12 +8,13 @@ passgrad_add_test(server_log_test
 
 passgrad_add_test(server_sensors_test
   SOURCES message_buffer_test.cpp see_samples_test.cpp visual_sensor_test.cpp player_serializer_test.cpp
+          coach_visual_test.cpp freeform_limits_test.cpp
   LIBS server_sensors)
 
 if(TARGET server_app)
   passgrad_add_test(server_protocol_test
     SOURCES protocol_test.cpp session_replay_test.cpp sense_body_angle_test.cpp coach_test.cpp repeated_init_test.cpp
-            old_protocols_test.cpp probe_fixture_test.cpp
+            old_protocols_test.cpp probe_fixture_test.cpp coach_rules_test.cpp
     LIBS server_app)
 endif()
 if(TARGET server_app)

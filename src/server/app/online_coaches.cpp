@@ -181,10 +181,12 @@ void ServerApp::executeOnlineCoach(OnlineCoach& coach, std::string_view text) {
   if (com.empty()) return reply("(error illegal_command_form)");
   if (com == "look") {
     buffer_.clear();
-    OnlineCoachSerializer::forVersion(coach.version).look(sim_.state(), sim_.serverParam(), buffer_);
+    OnlineCoachSerializer::forVersion(coach.version).look(sim_.state(), sim_.serverParam(), coach.side, buffer_);
     reply(buffer_.view());
-  } else if (com == "check_ball" || com == "team_names") {
-    for (const std::string& r : sim_.executeTrainerCommand("(" + com + ")").replies) reply(r);
+  } else if (com == "check_ball") {
+    for (const std::string& r : sim_.executeTrainerCommand("(check_ball)").replies) reply(r);
+  } else if (com == "team_names") {
+    reply(teamNamesFor(coach.side));
   } else if (com == "eye") {
     std::string_view s = text.substr(text.find("eye") + 3);
     skipSpace(s);
@@ -217,19 +219,31 @@ void ServerApp::executeOnlineCoach(OnlineCoach& coach, std::string_view text) {
 }
 
 // Only freeform messages are understood (rcssserver parses the whole coach language): a text longer
-// than say_coach_msg_size does not parse; not allowed in play_on; at most say_coach_cnt_max per game.
-// An accepted message waits in the coach's queue for the next step (sendCoachLanguage).
+// than say_coach_msg_size does not parse. In play_on only within rcssserver's freeform windows, and
+// at most as many as the team's budget allows (freeform_limits.h); the window is checked first, so a
+// coach out of messages is told so only when it could otherwise have spoken. An accepted message
+// waits in the coach's queue for the next step (sendCoachLanguage).
 void ServerApp::onlineCoachSay(OnlineCoach& coach, std::string_view text) {
   const auto reply = [&](std::string_view r) { coach.socket->queue(r, coach.peer); };
   const auto message = freeformText(text);
   const ServerParam& sp = sim_.serverParam();
   if (!message || static_cast<int>(message->size()) > sp.say_coach_msg_size) return reply("(error could_not_parse_say)");
-  if (sim_.state().game.play_mode == PlayMode::PlayOn) return reply("(error cannot_say_freeform_while_playon)");
-  if (sp.say_coach_cnt_max >= 0 && coach.freeform_said >= sp.say_coach_cnt_max)
-    return reply("(error said_too_many_freeform_messages)");
-  ++coach.freeform_said;
-  coach.queued.push_back({*message, sim_.state().game.time});
+  const GameState& g = sim_.state().game;
+  if (!freeformWindowOpen(g.play_mode, g.time, sim_.lastPlayOnStart(), sp))
+    return reply("(error cannot_say_freeform_while_playon)");
+  FreeformBudget& budget = freeform_budgets_[static_cast<std::size_t>(sideIndex(coach.side))];
+  if (!budget.mayGo()) return reply("(error said_too_many_freeform_messages)");
+  ++budget.said;
+  coach.queued.push_back({*message, g.time});
   reply("(ok say)");
+}
+
+// rcssserver gives each team's coach say_coach_cnt_max more freeforms at the end of every normal
+// game time's worth of cycles (freeform_limits.h), whether or not a coach is connected.
+void ServerApp::awardFreeformMessages() {
+  const GameState& g = sim_.state().game;
+  if (!freeformAwardDue(g.time, g.stoppage, sim_.serverParam())) return;
+  for (FreeformBudget& b : freeform_budgets_) b.award(sim_.serverParam());
 }
 
 // At the start of each step rcssserver says every queued coach-language message that may go (any
@@ -275,20 +289,23 @@ void ServerApp::sendClangVersions(OnlineCoach& coach, const PlayerState& p, cons
   if (!OnlineCoachSerializer::forVersion(coach.version).hearsClangVersions()) return;
   buffer_.clear();
   buffer_.put("(clang (ver ");
-  putShortPlayerName(sim_.state(), p, buffer_);
+  // rcssserver names the player here by its real team name, also a player of the other team (at
+  // the init the coach is told every player's declaration), fixed name or not.
+  putShortPlayerName(sim_.state().game.team_names[static_cast<std::size_t>(sideIndex(p.id.side))], p, buffer_);
   buffer_.put(' ').putInt(client.clang_min).put(' ').putInt(client.clang_max).put("))");
   coach.socket->queue(buffer_.view(), coach.peer);
 }
 
 // A coach before v7 (rcssserver's "pre v7.0" say): `(say TEXT)` with TEXT of the characters
 // [-0-9a-zA-Z ().+*/?<>_], cut to say_coach_msg_size (or without its closing parenthesis), heard by
-// the players and the trainer at once (AuralSensor::coachSay); not in play_on. rcssserver does not
-// count these messages, so only a say_coach_cnt_max of 0 refuses them.
+// the players and the trainer at once (AuralSensor::coachSay); not in play_on, whatever the freeform
+// windows. rcssserver does not count these messages, but it checks the team's budget (so a
+// say_coach_cnt_max of 0 refuses them, and v7+ messages of an earlier coach of the team count).
 void ServerApp::onlineCoachBareSay(OnlineCoach& coach, std::string_view text) {
   const auto reply = [&](std::string_view r) { coach.socket->queue(r, coach.peer); };
   const ServerParam& sp = sim_.serverParam();
   if (sim_.state().game.play_mode == PlayMode::PlayOn) return reply("(warning cannot_say_while_playon)");
-  if (sp.say_coach_cnt_max >= 0 && coach.freeform_said >= sp.say_coach_cnt_max) return reply("(error said_too_many_messages)");
+  if (!freeform_budgets_[static_cast<std::size_t>(sideIndex(coach.side))].mayGo()) return reply("(error said_too_many_messages)");
   const std::string copy(text);
   std::vector<char> com(copy.size() + 1), msg(copy.size() + 1);
   if (std::sscanf(copy.c_str(), " ( %s %[-0-9a-zA-Z ().+*/?<>_]", com.data(), msg.data()) < 2)
@@ -307,17 +324,34 @@ void ServerApp::onlineCoachBareSay(OnlineCoach& coach, std::string_view text) {
 }
 
 void ServerApp::sendOnlineCoachVisuals() {
+  // One message serves every coach of a family unless a fixed team name makes the two sides'
+  // messages differ.
+  const ServerParam& sp = sim_.serverParam();
+  const bool same_for_both = sp.fixed_teamname_l.empty() && sp.fixed_teamname_r.empty();
   int built_for = 0;  // the coach family the buffer holds (0: none yet)
   for (auto& c : olcoaches_) {
     if (!c || !c->eye) continue;
     const OnlineCoachSerializer& dialect = OnlineCoachSerializer::forVersion(c->version);
-    if (built_for != dialect.family()) {
+    if (!same_for_both || built_for != dialect.family()) {
       buffer_.clear();
-      dialect.seeGlobal(sim_.state(), sim_.serverParam(), buffer_);
+      dialect.seeGlobal(sim_.state(), sp, c->side, buffer_);
       built_for = dialect.family();
     }
     c->socket->queue(buffer_.view(), c->peer);
   }
+}
+
+// rcssserver's Coach::team_names for an online coach: the other team under its fixed name when one
+// is set (the trainer's answer, trainer_commands.cpp, has the real names).
+std::string ServerApp::teamNamesFor(Side viewer) const {
+  std::string out = "(ok team_names";
+  for (Side team : {Side::Left, Side::Right}) {
+    if (sim_.state().game.team_names[static_cast<std::size_t>(sideIndex(team))].empty()) continue;
+    out += team == Side::Left ? " (team l " : " (team r ";
+    out += shownTeamName(sim_.state(), sim_.serverParam(), team, viewer);
+    out += ')';
+  }
+  return out + ")\n";  // rcssserver ends this answer with a newline
 }
 
 void ServerApp::sendToOnlineCoaches(std::string_view text) {

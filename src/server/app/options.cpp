@@ -29,6 +29,30 @@ std::string serverUsage() {
          "                      missing (default 50, as rcssserver)\n";
 }
 
+namespace {
+
+// A fixed team name must be one a player could init with (15 of [-+_a-zA-Z0-9]), and the two must
+// differ. rcssserver silently drops a name with other characters, cuts a longer one and ignores the
+// second of two equal ones; we refuse to start instead, so that a tournament set-up cannot show the
+// real names by mistake.
+std::optional<std::string> checkFixedTeamName(const std::string& name, const char* param) {
+  const bool bad_char = name.find_first_not_of("+-_abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789") !=
+                        std::string::npos;
+  if (bad_char || name.size() > 15)
+    return std::string("server::") + param + "='" + name + "': a team name is at most 15 of the characters [-+_a-zA-Z0-9]";
+  return std::nullopt;
+}
+
+std::optional<std::string> checkFixedTeamNames(const ServerParam& sp) {
+  if (auto e = checkFixedTeamName(sp.fixed_teamname_l, "fixed_teamname_l")) return e;
+  if (auto e = checkFixedTeamName(sp.fixed_teamname_r, "fixed_teamname_r")) return e;
+  if (!sp.fixed_teamname_l.empty() && sp.fixed_teamname_l == sp.fixed_teamname_r)
+    return "server::fixed_teamname_l and server::fixed_teamname_r are both '" + sp.fixed_teamname_l + "'";
+  return std::nullopt;
+}
+
+}  // namespace
+
 OptionsResult parseServerOptions(const std::vector<std::string>& args) {
   ServerOptions o;
   ParamDiagnostics diags;
@@ -83,6 +107,7 @@ OptionsResult parseServerOptions(const std::vector<std::string>& args) {
   for (const auto& [name, v] : o.sp.unknown) o.warnings.push_back("unknown parameter server::" + name + " (ignored)");
   for (const auto& [name, v] : o.pp.unknown) o.warnings.push_back("unknown parameter player::" + name + " (ignored)");
   if (o.sp.simulator_step <= 0) return {std::nullopt, "server::simulator_step must be positive"};
+  if (auto err = checkFixedTeamNames(o.sp)) return {std::nullopt, *err};
   return {std::move(o), {}};
 }
 

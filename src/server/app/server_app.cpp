@@ -32,7 +32,8 @@ ServerApp::ServerApp(ServerOptions options, std::ostream& out, std::ostream& err
       aural_(sim_.serverParam()),
       auto_mode_(sim_.serverParam()),
       sensor_rng_(seed_ ^ 0x9E3779B97F4A7C15ULL),
-      start_time_(std::time(nullptr)) {}
+      start_time_(std::time(nullptr)),
+      freeform_budgets_{FreeformBudget::fromParams(sim_.serverParam()), FreeformBudget::fromParams(sim_.serverParam())} {}
 
 ServerApp::~ServerApp() = default;
 
@@ -227,6 +228,7 @@ void ServerApp::step() {
   sendVisualTicks(VisualTicks::kBeforeStep);
   sendCoachLanguage();
   sim_.step();
+  awardFreeformMessages();
   if (rcg_) rcg_->recordStep(sim_.state());
   const GameState& g = sim_.state().game;
   switch (auto_mode_.afterStep(g.play_mode, g.time, sim_.allPlayersConnected())) {
@@ -371,13 +373,13 @@ void ServerApp::sendSaysToCoaches(const std::vector<SayMessage>& says) {
   for (const SayMessage& say : says) {
     if (trainer_ && trainer_->ear) {
       buffer_.clear();
-      buildCoachHearOfSay(sim_.state(), say, buffer_);
+      buildCoachHearOfSay(sim_.state(), sim_.serverParam(), say, buffer_);
       trainer_->socket->queue(buffer_.view(), trainer_->peer);
     }
     for (auto& c : olcoaches_) {
       if (!c) continue;
       buffer_.clear();
-      OnlineCoachSerializer::forVersion(c->version).hearOfSay(sim_.state(), say, buffer_);
+      OnlineCoachSerializer::forVersion(c->version).hearOfSay(sim_.state(), sim_.serverParam(), say, c->side, buffer_);
       c->socket->queue(buffer_.view(), c->peer);
     }
   }

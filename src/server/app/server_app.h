@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "server/app/auto_mode.h"
+#include "server/app/freeform_limits.h"
 #include "server/app/options.h"
 #include "server/app/timer.h"
 #include "server/core/simulation.h"
@@ -99,7 +100,6 @@ class ServerApp final : public CycleLoop {
     Side side = Side::Left;
     bool eye = false;
     double version = 19.0;
-    int freeform_said = 0;
     struct Freeform {
       std::string text;
       int time_recv = 0;
@@ -112,8 +112,10 @@ class ServerApp final : public CycleLoop {
   void onlineCoachSay(OnlineCoach& coach, std::string_view text);
   void onlineCoachBareSay(OnlineCoach& coach, std::string_view text);
   void sendCoachLanguage();
+  void awardFreeformMessages();
   void sendClangVersions(OnlineCoach& coach, const PlayerState& p, const Client& client);
   void sendOnlineCoachVisuals();
+  std::string teamNamesFor(Side viewer) const;
   void sendToOnlineCoaches(std::string_view text);
   void sendSaysToCoaches(const std::vector<SayMessage>& says);
 
@@ -155,6 +157,7 @@ class ServerApp final : public CycleLoop {
   std::map<UdpEndpoint, int> client_of_peer_;
   std::unique_ptr<Trainer> trainer_;
   std::array<std::unique_ptr<OnlineCoach>, 2> olcoaches_;
+  std::array<FreeformBudget, 2> freeform_budgets_;  // per team, for the whole game (freeform_limits.h)
   int player_port_ = 0, trainer_port_ = 0, olcoach_port_ = 0;
 
   bool finished_ = false;

@@ -110,6 +110,7 @@ class Simulation {
   bool teamEnabled(Side side) const;
   bool ballKickable(const PlayerState& p) const;
   void setLastPlayOnStart(int time) { last_playon_start_ = time; }
+  int lastPlayOnStart() const { return last_playon_start_; }  // the cycle play_on last began
 
  private:
   friend class CommandExecutor;

@@ -16,7 +16,8 @@
 //                     coach language
 //   8       8-12      named parameters; pointing direction and " t" in see_global; a warning for a
 //                     datagram without its NUL; the players' (clang (ver ...)) declarations
-//   13      13-19     " k" in see_global; pointing and " t" in look
+//   13      13        " k" in see_global; pointing and " t" in look
+//   14      14-19     " f" (foul charged, not pointing), " r" and " y" (cards) in see_global
 #include "common/params/server_param.h"
 #include "server/core/world_state.h"
 #include "server/sensors/message_buffer.h"
@@ -43,10 +44,12 @@ class OnlineCoachSerializer {
   // Told the coach-language versions its players declare: (clang (ver (p "TEAM" UNUM) MIN MAX)).
   bool hearsClangVersions() const { return family_ >= 8; }
 
-  // The visual sent every cycle while the eye is on, the answer to (look), a player's say heard.
-  void seeGlobal(const WorldState& world, const ServerParam& sp, MessageBuffer& out) const;
-  void look(const WorldState& world, const ServerParam& sp, MessageBuffer& out) const;
-  void hearOfSay(const WorldState& world, const SayMessage& say, MessageBuffer& out) const;
+  // The visual sent every cycle while the eye is on, the answer to (look), a player's say heard,
+  // each for the coach of side `viewer` (the other team may go under a fixed name, coach_visual.h).
+  void seeGlobal(const WorldState& world, const ServerParam& sp, Side viewer, MessageBuffer& out) const;
+  void look(const WorldState& world, const ServerParam& sp, Side viewer, MessageBuffer& out) const;
+  void hearOfSay(const WorldState& world, const ServerParam& sp, const SayMessage& say, Side viewer,
+                 MessageBuffer& out) const;
 
  private:
   int family_;
