@@ -14,6 +14,16 @@ which it answers with (done)), asks look/team_names/check_ball, says something b
 play_on, tries substitutions that the server refuses, sends one command without its NUL, and at the
 end, after the trainer set before_kick_off, makes one substitution that the server grants and says
 again (the player, which declared its coach-language versions meanwhile, now understands it).
+--coach-says-every-phase (with --olcoach-version) lets the coach say something in every phase as
+well: started with small server::freeform_wait_period / freeform_send_period, the records show the
+server's freeform windows in play_on and its count (say_coach_cnt_max).
+
+--rival (with --olcoach-version) adds a v19 player of a second team ("rival") that connects after the
+probe player and stays far away until the steps after STEPS (RIVAL_STEPS): there the trainer puts it
+behind the probe player, which has the ball, and it tackles with a foul just after the probe player
+dashed, so that the coach's see_global shows the foul and the card (start the server with
+server::foul_detect_probability=1 for the card to be certain).
+
 Below 18 the player does not ask for synch see (it would change its see timing): it gets its see
 messages on rcssserver's send_step/4 visual ticks, whose place in the server's 300 ms window depends
 on the think phase in which the init arrived. `record` prints the see pattern of the first phases and
@@ -96,6 +106,32 @@ COACH_EXTRA_STEPS = [
     ([], []),
     ([], []),
 ]
+
+
+# --rival: the trainer's move that keeps the rival out of the way during STEPS (added to step 1), and
+# the steps appended after STEPS: (trainer commands, probe player's commands, rival's commands).
+RIVAL = "rival"
+RIVAL_AWAY = f"(move (player {RIVAL} 1) -50 30 0 0 0)"
+RIVAL_STEPS = [
+    # The rival behind the probe player, which has the ball in front of it, all facing the ball.
+    ([f"(move (player {TEAM} 1) 9.3 0 0 0 0)", "(move (ball) 9.95 0 0 0 0)",
+      f"(move (player {RIVAL} 1) 8.65 0 0 0 0)", "(change_mode play_on)"], [], []),
+    # The victim must have dashed in the cycle before the foul for the referee to show a card.
+    ([], ["(dash 20)"], []),
+    # rcssserver puts the ball on the fouler's place; a fouler at rest there would then collide with
+    # it from no direction at all, which rcssserver settles at random. Running back, it is clear of
+    # the ball after the step.
+    ([f"(move (player {RIVAL} 1) 8.65 0 0 -0.5 0)"], [], ["(tackle 0 true)"]),
+    ([], [], []),
+    ([], [], []),
+    ([], [], []),
+    ([], [], []),
+]
+# Before the coach's last steps the rival goes back to its own half (at before_kick_off rcssserver
+# would put it at a random place in the other one) and out of the probe player's sight.
+RIVAL_HOME = f"(move (player {RIVAL} 1) 50 30 0 0 0)"
+# The coach's eye is on while the rival steps run (COACH_STEPS turns it off at step 22).
+RIVAL_COACH_STEPS = {0: ["(eye on)"]}
 
 
 def coach_say(version):
@@ -209,11 +245,54 @@ def coach_until_think(coach, phase):
     return out
 
 
+def with_rival(steps):
+    """STEPS as (trainer, player, rival) steps, the rival kept away from step 1 on, then RIVAL_STEPS."""
+    out = [(list(t) + ([RIVAL_AWAY] if k == 1 else []), p, []) for k, (t, p) in enumerate(steps)]
+    return out + RIVAL_STEPS
+
+
+def coach_steps_for(args, plain_steps):
+    """COACH_STEPS by step index, moved behind the rival's steps and with a say in every phase when
+    those options ask for it."""
+    steps = {}
+    for k, cmds in COACH_STEPS.items():
+        steps[k + (len(RIVAL_STEPS) if args.rival and k >= plain_steps else 0)] = list(cmds)
+    if args.rival:
+        for k, cmds in RIVAL_COACH_STEPS.items():
+            steps.setdefault(plain_steps + k, []).extend(cmds)
+    if args.coach_says_every_phase:
+        last = plain_steps + (len(RIVAL_STEPS) if args.rival else 0) + len(COACH_EXTRA_STEPS)
+        for k in range(last):
+            # Not beside a command sent without its NUL: that one's warning would be read as the say's answer.
+            if SAY not in steps.get(k, []) and not any(c.startswith("RAW:") for c in steps.get(k, [])):
+                steps.setdefault(k, []).append(SAY)
+    return steps
+
+
+def until_think_or_quiet(peer, quiet=1.0):
+    """A peer's messages up to its (think), or all that came before it fell quiet for `quiet` s."""
+    out = []
+    peer.sock.settimeout(quiet)
+    try:
+        while not out or out[-1] != "(think)":
+            out.append(peer.receive())
+    except socket.timeout:
+        pass
+    finally:
+        peer.sock.settimeout(3.0)
+    return out
+
+
 def record(args):
-    steps = steps_for(args.version)
-    coach = None
+    if (args.rival or args.coach_says_every_phase) and not args.olcoach_version:
+        sys.exit("server_probe: --rival and --coach-says-every-phase need --olcoach-version")
+    plain = steps_for(args.version)
+    steps = with_rival(plain) if args.rival else [(t, p, []) for t, p in plain]
+    coach = rival = None
+    coach_steps = coach_steps_for(args, len(plain))
     if args.olcoach_version:
-        steps = steps + COACH_EXTRA_STEPS
+        steps = steps + [((([RIVAL_HOME] if args.rival and k == 0 else []) + list(t)), p, [])
+                         for k, (t, p) in enumerate(COACH_EXTRA_STEPS)]
     lines = []
     player = Peer(args.host, args.port, "player")
     trainer = Peer(args.host, args.coach_port, "trainer")
@@ -233,23 +312,32 @@ def record(args):
             coach = Peer(args.host, args.olcoach_port, "coach")
             coach.send(f"(init {TEAM} (version {args.olcoach_version}))")
             lines += [(phase, "coach", m) for m in coach.reply_to_init()]
+            if args.rival:
+                rival = Peer(args.host, args.port, RIVAL)
+                rival.send(f"(init {RIVAL} (version 19))")
+                lines += [(phase, RIVAL, m) for m in rival.reply_to_init()]
         if msg != "(think)":
             continue
         phase += 1
         step += 1
         if step >= len(steps):
             break
-        trainer_cmds, player_cmds = steps[step]
+        trainer_cmds, player_cmds, rival_cmds = steps[step]
         lines += [(phase, "trainer", m) for m in trainer.pending()]
         if coach:
             got = coach_until_think(coach, phase) if coach_eye else coach.pending()
             lines += [(phase, "coach", m) for m in got]
+        rival_thinks = False
+        if rival:
+            got = until_think_or_quiet(rival)
+            rival_thinks = bool(got) and got[-1] == "(think)"
+            lines += [(phase, RIVAL, m) for m in got]
         for cmd in trainer_cmds:
             trainer.send(cmd)
             lines += [(phase, "trainer", m) for m in trainer.reply()]
         if coach:
             thinking = coach_eye
-            for cmd in COACH_STEPS.get(step, []):
+            for cmd in coach_steps.get(step, []):
                 if cmd == SAY:
                     cmd = coach_say(args.olcoach_version)
                 if cmd.startswith("RAW:"):
@@ -264,9 +352,16 @@ def record(args):
         for cmd in player_cmds:
             player.send(cmd)
         player.send("(done)")
+        if rival:
+            for cmd in rival_cmds:
+                rival.send(cmd)
+            if rival_thinks:
+                rival.send("(done)")
         if coach and thinking:
             coach.send("(done)")
     player.send("(bye)")
+    if rival:
+        rival.send("(bye)")
     if coach:
         coach.send("(bye)")
     with open(args.out, "w") as out:
@@ -355,13 +450,16 @@ def compare(args):
                 msgs[:] = [(who, PORT_ENTRIES.sub(r"(\1 PORT)", msg)) for who, msg in msgs]
     # What the trainer and the online coach hear of the player's say travels on their own sockets
     # while the player thinks: which phase's pending read catches it is a matter of timing, so these
-    # are compared in order, apart from the phases.
+    # are compared in order, apart from the phases. The same holds for everything else the trainer
+    # hears (the referee, a coach's freeform): its pending read at the start of a phase races with
+    # the server's sending, e.g. of a foul that rcssserver calls as the tackle arrives.
     def take_says(phases, receiver):
         out = []
         for p in sorted(phases):
             keep = []
             for who, msg in phases[p]:
-                if who == receiver and kind(msg) in ("hear (p", "hear (player"):
+                heard = receiver == "trainer" and msg.startswith("(hear ")
+                if who == receiver and (kind(msg) in ("hear (p", "hear (player") or heard):
                     out.append(msg)
                 else:
                     keep.append((who, msg))
@@ -372,7 +470,7 @@ def compare(args):
         says_a, says_b = take_says(a, receiver), take_says(b, receiver)
         if says_a != says_b:
             different += 1
-            print(f"what the {receiver} hears of the player's say differs:\n  A: {says_a}\n  B: {says_b}")
+            print(f"what the {receiver} hears (the coach: of the player's say) differs:\n  A: {says_a}\n  B: {says_b}")
         else:
             same += len(says_a)
     for phase in sorted(set(a) | set(b)):
@@ -423,6 +521,10 @@ def main():
     rec.add_argument("--version", default="19", help="protocol version of both clients (7 <= V < 20)")
     rec.add_argument("--olcoach-version", default=None, help="add an online coach of this protocol version")
     rec.add_argument("--olcoach-port", type=int, default=6002)
+    rec.add_argument("--coach-says-every-phase", action="store_true",
+                     help="the online coach also says something in every phase (freeform windows)")
+    rec.add_argument("--rival", action="store_true",
+                     help="a player of a second team fouls the probe player after STEPS (see_global flags)")
     cmp_ = sub.add_parser("compare")
     cmp_.add_argument("a")
     cmp_.add_argument("b")

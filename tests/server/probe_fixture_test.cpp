@@ -1,7 +1,9 @@
 // Issue 22's fidelity fixtures: what scripts/server_probe.py's player and trainer (and, in the
 // probe-olcoach-v* records, an online coach) received from a real rcssserver 19
 // (tests/data/rcssserver-19/probe-*.log): players of protocol 7, 9 and 13, the same with fullstate
-// on for 7 and 9, and online coaches of 5, 6, 7, 9, 13 and 19 beside a v19 player. The same script
+// on for 7 and 9, online coaches of 5, 6, 7, 9, 13 and 19 beside a v19 player, and the scenarios:
+// a coach saying in every phase under small freeform windows (5, 7, 19), a rival player's foul seen
+// by coaches of 13, 14 and 19, and the same with fixed team names. The same script
 // against our server must give every message equal, phase by phase, except the change fields of
 // landmarks and the ball that both servers draw at random (and the server's own ports).
 #include <gtest/gtest.h>
@@ -12,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -35,7 +38,8 @@ struct Probe {
   std::string name;        // the record is probe-NAME.log
   int version;             // the player's and the trainer's
   int olcoach_version;     // 0: no online coach
-  std::string server_arg;  // beside the record's common settings ("" for none)
+  std::string server_args;  // beside the record's common settings, space-separated ("" for none)
+  std::string probe_args;   // the probe's scenario options (--coach-says-every-phase, --rival)
 };
 
 void PrintTo(const Probe& probe, std::ostream* os) { *os << probe.name; }
@@ -53,7 +57,8 @@ TEST_P(ProbeFixture, OurServerSendsWhatRcssserverSent) {
     std::vector<std::string> args = {"server::synch_mode=true", "server::coach_w_referee=true", "server::player_rand=0",
                                      "server::ball_rand=0",     "server::kick_rand=0",          "server::wind_rand=0",
                                      "player::random_seed=42"};
-    if (!probe.server_arg.empty()) args.push_back(probe.server_arg);
+    std::istringstream extra(probe.server_args);
+    for (std::string a; extra >> a;) args.push_back(a);
     TestServer server(args);
     std::string command = "python3 " + kProbe.string() + " record --out " + ours.string() + " --version " +
                           std::to_string(probe.version) + " --port " + std::to_string(server.port()) +
@@ -61,6 +66,7 @@ TEST_P(ProbeFixture, OurServerSendsWhatRcssserverSent) {
     if (probe.olcoach_version > 0)
       command += " --olcoach-version " + std::to_string(probe.olcoach_version) + " --olcoach-port " +
                  std::to_string(server.onlineCoachPort());
+    if (!probe.probe_args.empty()) command += " " + probe.probe_args;
     ASSERT_EQ(run(command + " > " + ours.string() + ".out 2>&1"), 0);
   }
   const fs::path report = ours.string() + ".compare";
@@ -81,13 +87,30 @@ TEST_P(ProbeFixture, OurServerSendsWhatRcssserverSent) {
   }
 }
 
+// The settings of the scenario records (scripts/server_probe.py --coach-says-every-phase, --rival).
+constexpr const char* kWindows =
+    "server::freeform_wait_period=4 server::freeform_send_period=2 server::say_coach_cnt_max=6 "
+    "server::clang_mess_delay=2";
+constexpr const char* kFoulSeen = "server::foul_detect_probability=1";
+constexpr const char* kFixedNames =
+    "server::foul_detect_probability=1 server::fixed_teamname_l=Anon_L server::fixed_teamname_r=Anon_R";
+
 INSTANTIATE_TEST_SUITE_P(Records, ProbeFixture,
                          ::testing::Values(Probe{"v7", 7, 0, ""}, Probe{"v9", 9, 0, ""}, Probe{"v13", 13, 0, ""},
                                            Probe{"v7-fullstate", 7, 0, "server::fullstate_l=true"},
                                            Probe{"v9-fullstate", 9, 0, "server::fullstate_l=true"},
                                            Probe{"olcoach-v5", 19, 5, ""}, Probe{"olcoach-v6", 19, 6, ""},
                                            Probe{"olcoach-v7", 19, 7, ""}, Probe{"olcoach-v9", 19, 9, ""},
-                                           Probe{"olcoach-v13", 19, 13, ""}, Probe{"olcoach-v19", 19, 19, ""}),
+                                           Probe{"olcoach-v13", 19, 13, ""}, Probe{"olcoach-v19", 19, 19, ""},
+                                           // Freeform windows 4/2, at most 6, heard 2 cycles later.
+                                           Probe{"olcoach-v5-windows", 19, 5, kWindows, "--coach-says-every-phase"},
+                                           Probe{"olcoach-v7-windows", 19, 7, kWindows, "--coach-says-every-phase"},
+                                           Probe{"olcoach-v19-windows", 19, 19, kWindows, "--coach-says-every-phase"},
+                                           // A rival's foul: " f" and " y" from coach version 14 on.
+                                           Probe{"olcoach-v13-rival", 19, 13, kFoulSeen, "--rival"},
+                                           Probe{"olcoach-v14-rival", 19, 14, kFoulSeen, "--rival"},
+                                           Probe{"olcoach-v19-rival", 19, 19, kFoulSeen, "--rival"},
+                                           Probe{"olcoach-v19-fixed", 19, 19, kFixedNames, "--rival"}),
                          [](const auto& param_info) {
                            std::string name = param_info.param.name;
                            std::replace(name.begin(), name.end(), '-', '_');
