@@ -16,6 +16,18 @@ bool isDeadBall(PlayMode mode) {
          mode == PlayMode::TimeOver;
 }
 
+// An episode of `team` begun at cycle `begin` with the ball at `ball`, not yet ended (end = begin).
+// Filled field by field: a brace list naming only some fields leaves the others to their defaults
+// just the same, but -Wmissing-field-initializers cannot tell that it was meant.
+Episode episodeFrom(Team team, int begin, const std::optional<Vec2>& ball) {
+  Episode e;
+  e.team = team;
+  e.begin = begin;
+  e.end = begin;
+  e.ball_at_begin = ball;
+  return e;
+}
+
 }  // namespace
 
 NearestToBall nearestToBall(const WorldView& view, const std::optional<Vec2>& ball) {
@@ -34,8 +46,9 @@ std::optional<int> PossessionTracker::episodeBegin() const {
 
 std::optional<Episode> PossessionTracker::endOpen(int cycle, EpisodeEnd reason, std::optional<Vec2> ball_at_end) {
   if (!keeper_) return std::nullopt;
-  Episode e{*keeper_, keep_begin_, cycle, reason};
-  e.ball_at_begin = keep_begin_ball_;
+  Episode e = episodeFrom(*keeper_, keep_begin_, keep_begin_ball_);
+  e.end = cycle;
+  e.reason = reason;
   e.ball_at_end = ball_at_end;
   keeper_.reset();
   return e;
@@ -117,8 +130,7 @@ PossessionUpdate PossessionTracker::handleNearest(const PossessionObservation& o
     keeper_ = team;
     keep_begin_ = run_->start;
     keep_begin_ball_ = run_->ball;
-    update.began = Episode{team, run_->start, run_->start, EpisodeEnd::OpponentKeeps};
-    update.began->ball_at_begin = run_->ball;
+    update.began = episodeFrom(team, run_->start, run_->ball);
   }
   return update;
 }
