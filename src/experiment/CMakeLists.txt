@@ -37,6 +37,13 @@ add_library(experiment
   policies/policy_map_report.cpp
   seeds/seeds_report.cpp
   cli/command_line.cpp
+  cli/command_usage.cpp
+  cli/option_checks.cpp
+  cli/common_options.cpp
+  cli/game_command_parsers.cpp
+  cli/table1_command_parsers.cpp
+  cli/policies_command_parser.cpp
+  cli/submit_command_parser.cpp
   cli/table1_plan.cpp
   cli/policies_plan.cpp
   cli/run_commands.cpp
