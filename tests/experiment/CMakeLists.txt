@@ -9,7 +9,7 @@ passgrad_add_test(experiment_test
           command_line_test.cpp figures_test.cpp series_test.cpp play_end_to_end_test.cpp
           policy_behaviour_test.cpp choice_rewards_test.cpp ablation_test.cpp replay_page_test.cpp
           series_repeat_test.cpp table1_series_test.cpp policy_map_test.cpp seeds_report_test.cpp
-          reward_option_test.cpp server_era_test.cpp option_checks_test.cpp
+          reward_option_test.cpp server_era_test.cpp option_checks_test.cpp program_check_test.cpp
   LIBS experiment ZLIB::ZLIB)
 add_dependencies(experiment_test experiment_fake_server experiment_fake_player)
 target_compile_definitions(experiment_test PRIVATE

@@ -58,17 +58,10 @@ void requireProgram(const fs::path& program, const char* what) {
     throw std::runtime_error(std::string(what) + " " + program.string() + " is missing or not executable");
 }
 
-void requirePrograms(const GameSettings& game) {
-  requireProgram(game.server, "server");
-  requireProgram(game.player, "player");
-  if (!game.profile.empty()) requireProfile(game.profile);
-  if (!game.era.empty()) eraServerArguments(game.era);  // a bad era file fails here, before any game
-}
-
 PortAllocator makePorts() { return PortAllocator(defaultFirstPort(), 60000); }
 
-int play(const PlayCommand& c, std::ostream& out, std::ostream& log) {
-  requirePrograms(c.game);
+int play(const PlayCommand& c, std::ostream& out, std::ostream& log, const ProgramCheck& check_programs) {
+  check_programs(c.game);
   GameSpec spec;
   spec.server = c.game.server;
   spec.player = c.game.player;
@@ -118,8 +111,8 @@ LearningConfig learningConfig(const fs::path& out, int games, std::uint64_t seed
   return config;
 }
 
-int learn(const LearnCommand& c, std::ostream& log) {
-  requirePrograms(c.game);
+int learn(const LearnCommand& c, std::ostream& log, const ProgramCheck& check_programs) {
+  check_programs(c.game);
   const RunFolderLock lock(c.out);
   if (c.jobs_given) log << "learn: --jobs is ignored, learning games run one after another\n";
   LearningConfig config = learningConfig(c.out, c.games, c.seed, c.checkpoints, c.game);
@@ -147,8 +140,8 @@ EvaluationConfig evaluationConfig(const EvaluateCommand& c) {
   return config;
 }
 
-int evaluate(const EvaluateCommand& c, std::ostream& log) {
-  requirePrograms(c.game);
+int evaluate(const EvaluateCommand& c, std::ostream& log, const ProgramCheck& check_programs) {
+  check_programs(c.game);
   const RunFolderLock lock(c.out);
   PortAllocator ports = makePorts();
   const auto records = runEvaluation(evaluationConfig(c), ports, log);
@@ -189,9 +182,9 @@ int table1Report(const Table1Command& c, const Table1Plan& plan, const JobLogs& 
   return 0;
 }
 
-// One table1 run, the whole of it or one --part: `c` names its folder and base seed.
+// One table1 run, the whole of it or one --part: `c` names its folder and base seed. table1() has
+// checked the programs.
 int table1Run(const Table1Command& c, std::ostream& log, const std::string& heading, const JobLogs& logs) {
-  if (c.part != Table1Part::Report) requirePrograms(c.game);
   Table1Plan plan = table1Plan(c);
   PortAllocator ports = makePorts();
   if (c.part == Table1Part::Evaluation) {
@@ -249,14 +242,15 @@ int seedsReport(const Table1Command& c, std::ostream& log) {
   return 0;
 }
 
-int table1(const Table1Command& c, std::ostream& log) {
+int table1(const Table1Command& c, std::ostream& log, const ProgramCheck& check_programs) {
+  // Once for the whole command: every seed's run plays with the same settings. A report plays no game.
+  if (c.part != Table1Part::Report) check_programs(c.game);
   if (c.seeds.empty()) return table1Run(c, log, "table1", JobLogs{c.out / "slurm" / "logs", ""});
   if (c.part != Table1Part::Whole) {
     if (c.part_seed == 0) return seedsReport(c, log);
     return table1Run(seedCommand(c, c.part_seed), log, "table1 seed " + std::to_string(c.part_seed),
                      JobLogs{c.out / "slurm" / "logs", seedJobPrefix(c.part_seed)});
   }
-  requirePrograms(c.game);
   const RunFolderLock lock(c.out);
   // Independent runs one after another (each already keeps `jobs` games going); the combined table
   // after each, so that it can be read while the next seed learns. The last one is the final table.
@@ -310,34 +304,34 @@ int policiesReport(const PolicyMapConfig& config, std::ostream& log) {
   return 0;
 }
 
-int policies(const PoliciesCommand& c, std::ostream& log) {
+int policies(const PoliciesCommand& c, std::ostream& log, const ProgramCheck& check_programs) {
   const PolicyMapConfig config = policyMapConfig(c);
   if (c.part == PoliciesPart::Evaluation) {
-    requirePrograms(c.game);
+    check_programs(c.game);
     return policyGame(config, c, log);
   }
   const RunFolderLock lock(c.out);
   if (c.part == PoliciesPart::Report) return policiesReport(config, log);
-  requirePrograms(c.game);
+  check_programs(c.game);
   PortAllocator ports = makePorts();
   for (const auto& file : runPolicyMap(config, ports, log)) log << "policies: wrote " << file.string() << "\n";
   return 0;
 }
 
-int submit(const SubmitCommand& c, std::ostream& out, std::ostream& log) {
+int submit(const SubmitCommand& c, std::ostream& out, std::ostream& log, const ProgramCheck& check_programs) {
   const JobLaunch launch{c.program, c.working_dir};
   if (c.experiment == "policies") {
-    if (!c.slurm.dry_run) requirePrograms(c.policies.game);
+    if (!c.slurm.dry_run) check_programs(c.policies.game);
     return submitWorkflow(policiesWorkflow(policyMapConfig(c.policies), c.experiment_args), c.slurm, launch, out, log);
   }
-  if (!c.slurm.dry_run) requirePrograms(c.table1.game);
+  if (!c.slurm.dry_run) check_programs(c.table1.game);
   if (!c.table1.seeds.empty())
     return submitWorkflow(seedsWorkflow(c.table1, c.experiment_args), c.slurm, launch, out, log);
   return submitWorkflow(table1Workflow(table1Plan(c.table1), c.experiment_args), c.slurm, launch, out, log);
 }
 
-int ablation(const AblationCommand& c, std::ostream& log) {
-  requirePrograms(c.game);
+int ablation(const AblationCommand& c, std::ostream& log, const ProgramCheck& check_programs) {
+  check_programs(c.game);
   requireProfile(c.other_profile);
   const RunFolderLock lock(c.out);
   AblationConfig config;
@@ -382,15 +376,16 @@ int merge(const MergeCommand& c, std::ostream& log) {
 struct Dispatch {
   std::ostream& out;
   std::ostream& log;
-  int operator()(const PlayCommand& c) const { return play(c, out, log); }
-  int operator()(const LearnCommand& c) const { return learn(c, log); }
-  int operator()(const EvaluateCommand& c) const { return evaluate(c, log); }
-  int operator()(const Table1Command& c) const { return table1(c, log); }
-  int operator()(const AblationCommand& c) const { return ablation(c, log); }
-  int operator()(const PoliciesCommand& c) const { return policies(c, log); }
+  const ProgramCheck& check;
+  int operator()(const PlayCommand& c) const { return play(c, out, log, check); }
+  int operator()(const LearnCommand& c) const { return learn(c, log, check); }
+  int operator()(const EvaluateCommand& c) const { return evaluate(c, log, check); }
+  int operator()(const Table1Command& c) const { return table1(c, log, check); }
+  int operator()(const AblationCommand& c) const { return ablation(c, log, check); }
+  int operator()(const PoliciesCommand& c) const { return policies(c, log, check); }
   int operator()(const ReportCommand& c) const { return report(c, log); }
   int operator()(const MergeCommand& c) const { return merge(c, log); }
-  int operator()(const SubmitCommand& c) const { return submit(c, out, log); }
+  int operator()(const SubmitCommand& c) const { return submit(c, out, log, check); }
   int operator()(const HelpText& h) const {
     out << h.text << "\n";
     return 0;
@@ -403,9 +398,20 @@ struct Dispatch {
 
 }  // namespace
 
+void requirePrograms(const GameSettings& game) {
+  requireProgram(game.server, "server");
+  requireProgram(game.player, "player");
+  if (!game.profile.empty()) requireProfile(game.profile);
+  if (!game.era.empty()) eraServerArguments(game.era);  // a bad era file fails here, before any game
+}
+
 int runCommand(const Command& command, std::ostream& out, std::ostream& log) {
+  return runCommand(command, out, log, requirePrograms);
+}
+
+int runCommand(const Command& command, std::ostream& out, std::ostream& log, const ProgramCheck& check_programs) {
   try {
-    return std::visit(Dispatch{out, log}, command);
+    return std::visit(Dispatch{out, log, check_programs}, command);
   } catch (const GameInterrupted&) {
     log << "experiment: interrupted; every game process was stopped. Run the same command again to continue.\n";
     return 130;
