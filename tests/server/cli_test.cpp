@@ -100,9 +100,19 @@ TEST(ServerOptions, ParsesRcssserverSyntax) {
   EXPECT_EQ(alias.options->seed, 9u);
 }
 
+TEST(ServerOptions, CatchRulesAreNineteensUnlessThirteenIsAsked) {
+  const auto plain = parseServerOptions({"server::synch_mode=true"});
+  ASSERT_TRUE(plain.options) << plain.error;
+  EXPECT_EQ(plain.options->catch_rules, CatchRules::Rcssserver19);
+  const auto era = parseServerOptions({"--catch-rules", "13"});
+  ASSERT_TRUE(era.options) << era.error;
+  EXPECT_EQ(era.options->catch_rules, CatchRules::Rcssserver13);
+}
+
 TEST(ServerOptions, RejectsMalformedArguments) {
   for (const std::vector<std::string>& bad :
        {std::vector<std::string>{"--seed"}, {"--seed", "x"}, {"server::half_time=abc"}, {"server::half_time"},
+        {"--catch-rules"}, {"--catch-rules", "14"},
         {"bogus"}, {"--conf", "/nonexistent/file.conf"}, {"team::x=1"}}) {
     const auto r = parseServerOptions(bad);
     EXPECT_FALSE(r.options) << bad[0];

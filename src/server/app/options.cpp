@@ -26,7 +26,9 @@ std::string serverUsage() {
          "  --seed N            seed of every random draw (same seed + same clients = same game)\n"
          "  --host ADDR         address to bind (default 127.0.0.1)\n"
          "  --pregame-pause-ms MS  synch mode: minimum think phase before kick-off while players are\n"
-         "                      missing (default 50, as rcssserver)\n";
+         "                      missing (default 50, as rcssserver)\n"
+         "  --catch-rules 19|13 the goalkeeper catch of rcssserver 19 (default) or of 13.2.2 (a catch\n"
+         "                      that misses the area sets no catch ban; use with conf/server/rcssserver-13.conf)\n";
 }
 
 OptionsResult parseServerOptions(const std::vector<std::string>& args) {
@@ -57,6 +59,10 @@ OptionsResult parseServerOptions(const std::vector<std::string>& args) {
       const auto ms = v ? parseSeed(*v) : std::nullopt;
       if (!ms || *ms > 10000) return {std::nullopt, "--pregame-pause-ms needs an integer 0..10000"};
       o.pregame_pause_ms = static_cast<int>(*ms);
+    } else if (a == "--catch-rules") {
+      const auto v = value("19|13");
+      if (!v || (*v != "19" && *v != "13")) return {std::nullopt, "--catch-rules needs 19 or 13"};
+      o.catch_rules = *v == "13" ? CatchRules::Rcssserver13 : CatchRules::Rcssserver19;
     } else if (a == "--host") {
       const auto v = value("ADDR");
       if (!v || v->empty()) return {std::nullopt, "--host needs an address"};

@@ -10,6 +10,7 @@
 
 #include "common/params/player_param.h"
 #include "common/params/server_param.h"
+#include "server/core/simulation.h"
 
 namespace pg::server {
 
@@ -22,6 +23,8 @@ struct ServerOptions {
   // Synch mode before the first kick-off while players are still missing: each think phase lasts at
   // least this long, so auto mode's connect_wait leaves clients time to connect (rcssserver: 50 ms).
   int pregame_pause_ms = 50;
+  // --catch-rules 13: the goalkeeper catch of rcssserver 13.2.2 (Simulation::CatchRules); 19 = default.
+  CatchRules catch_rules = CatchRules::Rcssserver19;
   std::vector<std::string> warnings;  // unknown parameters (kept, not used)
 };
 

@@ -32,7 +32,9 @@ ServerApp::ServerApp(ServerOptions options, std::ostream& out, std::ostream& err
       aural_(sim_.serverParam()),
       auto_mode_(sim_.serverParam()),
       sensor_rng_(seed_ ^ 0x9E3779B97F4A7C15ULL),
-      start_time_(std::time(nullptr)) {}
+      start_time_(std::time(nullptr)) {
+  sim_.setCatchRules(opt_.catch_rules);
+}
 
 ServerApp::~ServerApp() = default;
 

@@ -155,9 +155,10 @@ void CommandExecutor::goalieCatch(double dir) {
     p.flags.catch_fault = true;
     return;
   }
-  p.catch_ban = sp().catch_ban_cycle;
-  const double l_max = type().catchableAreaLengthMax(sp());
-  const double l_min = type().catchableAreaLengthMin(sp());
+  const bool era13 = sim_.catch_rules_ == CatchRules::Rcssserver13;
+  if (!era13) p.catch_ban = sp().catch_ban_cycle;  // 19: also after a catch that misses the area
+  const double l_max = era13 ? sp().catchable_area_l : type().catchableAreaLengthMax(sp());
+  const double l_min = era13 ? sp().catchable_area_l : type().catchableAreaLengthMin(sp());
   const double half_w = sp().catchable_area_w * 0.5;
   const AngleDeg catch_angle(p.body_committed + dir);
   BallState& ball = sim_.state_.ball;
@@ -167,9 +168,17 @@ void CommandExecutor::goalieCatch(double dir) {
     p.flags.catch_fault = true;
     return;
   }
+  if (era13) {
+    // 13.2.2: a failed draw is a plain miss (no ban, no punch); the ban follows a catch that holds.
+    if (!sim_.bernoulli(sp().catch_probability)) {
+      p.flags.catch_fault = true;
+      return;
+    }
+    p.catch_ban = sp().catch_ban_cycle;
+  }
   double prob = sp().catch_probability;
   if (!inside(l_min)) prob = std::clamp(prob - prob * ((rel.x() - l_min) / (l_max - l_min)), 0.0, 1.0);
-  const bool success = sim_.bernoulli(prob);
+  const bool success = era13 || sim_.bernoulli(prob);
   ++p.counters.catch_;
   p.goalie_moves = 0;
   if (success) {

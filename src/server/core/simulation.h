@@ -43,6 +43,13 @@ struct TrainerResult {
 
 class Referees;  // the rule set, one class per rule (referee/)
 
+// Whose goalkeeper catch: rcssserver 19's (the default) or 13.2.2's, the server of the paper's time.
+// 19 bans the next catch for catch_ban_cycle after every catch command in play_on, also one that
+// missed the area, and a failed draw punches the ball back. 13.2.2 bans only after a catch whose ball
+// was in the area (its own catchable_area_l, no player-type stretch), a failed catch_probability draw
+// leaves the ball alone, and its reliable area is its whole area with its defaults.
+enum class CatchRules { Rcssserver19, Rcssserver13 };
+
 class Simulation {
  public:
   // `noise=false` switches off every random perturbation (movement, turn, kick, tackle noise and
@@ -85,6 +92,8 @@ class Simulation {
   const std::vector<PlayerType>& playerTypes() const { return types_; }
   const PlayerType& typeOf(PlayerId id) const { return types_[state_.player(id).type]; }
   bool noise() const { return noise_; }
+  void setCatchRules(CatchRules rules) { catch_rules_ = rules; }
+  CatchRules catchRules() const { return catch_rules_; }
 
   // --- used by the command executors and referees (not part of server-io's contract) ---
   std::mt19937_64& rng() { return rng_; }
@@ -126,6 +135,7 @@ class Simulation {
   PlayerParam pp_;
   std::vector<PlayerType> types_;
   bool noise_;
+  CatchRules catch_rules_ = CatchRules::Rcssserver19;
   std::mt19937_64 rng_;
   WorldState state_;
   SimEvents events_;

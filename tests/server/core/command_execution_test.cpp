@@ -265,6 +265,69 @@ TEST(Catch, FaultsForFieldPlayersBanAndOutsideTheArea) {
   EXPECT_FALSE(sim->state().ball_holder.has_value());
 }
 
+// rcssserver 19.0.0 (player.cpp, goalieCatch) sets the catch ban before it tests the ball against the
+// catchable area, so a catch that misses the area still bans the next catch_ban_cycle cycles; 13.2.2
+// sets it only after the ball was in the area and the catch_probability draw passed.
+TEST(Catch, OnlyThirteenTwoTwoLetsTheKeeperRetryRightAfterACatchThatMissedTheArea) {
+  for (const CatchRules rules : {CatchRules::Rcssserver19, CatchRules::Rcssserver13}) {
+    SCOPED_TRACE(rules == CatchRules::Rcssserver19 ? "rcssserver 19" : "rcssserver 13.2.2");
+    auto sim = makeRefereedGame(1, 1);
+    sim->setCatchRules(rules);
+    sim->startKickOff();
+    sim->mutableState().game.play_mode = PlayMode::PlayOn;
+    PlayerState& g = player(*sim, kP1);
+    ASSERT_TRUE(g.goalie);
+    g.pos = Vec2(-50, 0);
+    g.body = g.body_committed = 0.0;
+    sim->mutableState().ball.pos = Vec2(-48, 0);  // 2 m straight ahead: beyond every type's area
+    sim->executePlayerCommands(kP1, "(catch 0)");
+    EXPECT_TRUE(g.flags.catch_fault);
+    EXPECT_EQ(g.catch_ban, rules == CatchRules::Rcssserver19 ? 5 : 0);
+    sim->step();
+    sim->mutableState().ball.pos = g.pos + Vec2(0.8, 0);  // the next cycle the ball is in the area
+    sim->mutableState().ball.vel = Vec2(0, 0);
+    sim->executePlayerCommands(kP1, "(catch 0)");
+    if (rules == CatchRules::Rcssserver19) {
+      EXPECT_TRUE(g.flags.catch_fault);
+      EXPECT_EQ(sim->state().game.play_mode, PlayMode::PlayOn);
+    } else {
+      EXPECT_FALSE(g.flags.catch_fault);
+      EXPECT_EQ(sim->state().game.play_mode, PlayMode::FreeKickLeft);
+      EXPECT_EQ(g.catch_ban, 5);
+    }
+  }
+}
+
+// A failed catch_probability draw in the area: rcssserver 19 punches the ball back along the catch
+// direction and bans; 13.2.2 leaves the ball as it was and sets no ban.
+TEST(Catch, AFailedDrawPunchesTheBallOnlyUnderNineteensRules) {
+  for (const CatchRules rules : {CatchRules::Rcssserver19, CatchRules::Rcssserver13}) {
+    SCOPED_TRACE(rules == CatchRules::Rcssserver19 ? "rcssserver 19" : "rcssserver 13.2.2");
+    ServerParam sp;
+    sp.catch_probability = 0.2;  // noise off: a draw with p < 0.5 fails
+    auto sim = makeRefereedGame(1, 1, sp);
+    sim->setCatchRules(rules);
+    sim->startKickOff();
+    sim->mutableState().game.play_mode = PlayMode::PlayOn;
+    PlayerState& g = player(*sim, kP1);
+    g.pos = Vec2(-50, 0);
+    g.body = g.body_committed = 0.0;
+    sim->mutableState().ball.pos = Vec2(-49.4, 0);
+    sim->mutableState().ball.vel = Vec2(-1.0, 0.2);
+    sim->executePlayerCommands(kP1, "(catch 0)");
+    EXPECT_TRUE(g.flags.catch_fault);
+    EXPECT_EQ(sim->state().game.play_mode, PlayMode::PlayOn);
+    if (rules == CatchRules::Rcssserver19) {
+      EXPECT_NEAR(sim->state().ball.accel.x(), 2.0, 1e-9);  // (-1, 0.2) becomes (1, 0.2)
+      EXPECT_NEAR(sim->state().ball.accel.y(), 0.0, 1e-9);
+      EXPECT_EQ(g.catch_ban, 5);
+    } else {
+      EXPECT_EQ(sim->state().ball.accel, Vec2(0, 0));
+      EXPECT_EQ(g.catch_ban, 0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pg::server::test
 
