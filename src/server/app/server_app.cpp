@@ -33,7 +33,9 @@ ServerApp::ServerApp(ServerOptions options, std::ostream& out, std::ostream& err
       auto_mode_(sim_.serverParam()),
       sensor_rng_(seed_ ^ 0x9E3779B97F4A7C15ULL),
       start_time_(std::time(nullptr)),
-      freeform_budgets_{FreeformBudget::fromParams(sim_.serverParam()), FreeformBudget::fromParams(sim_.serverParam())} {}
+      freeform_budgets_{FreeformBudget::fromParams(sim_.serverParam()), FreeformBudget::fromParams(sim_.serverParam())} {
+  sim_.setCatchRules(opt_.catch_rules);
+}
 
 ServerApp::~ServerApp() = default;
 
