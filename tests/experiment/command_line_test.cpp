@@ -7,18 +7,10 @@
 
 #include "experiment/cli/command_line.h"
 #include "experiment/cli/run_commands.h"
+#include "parse_for_test.h"
 
 namespace pg::experiment {
 namespace {
-
-const InstallPaths kInstall{"/opt/pg/build/bin", "/opt/pg"};
-
-Command parse(std::vector<std::string> args) { return parseCommandLine(args, kInstall); }
-
-std::string errorOf(const Command& c) {
-  const auto* e = std::get_if<UsageError>(&c);
-  return e ? e->message : std::string("(no error)");
-}
 
 TEST(CommandLine, PlayDefaults) {
   const auto c = parse({"play", "--seed", "7", "--half-time", "10", "--out", "/tmp/g"});

@@ -4,18 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "experiment/cli/command_line.h"
+#include "parse_for_test.h"
 
 namespace pg::experiment {
 namespace {
-
-const InstallPaths kInstall{"/opt/pg/build/bin", "/opt/pg"};
-
-Command parse(std::vector<std::string> args) { return parseCommandLine(args, kInstall); }
-
-std::string errorOf(const Command& c) {
-  const auto* e = std::get_if<UsageError>(&c);
-  return e ? e->message : std::string("(no error)");
-}
 
 template <typename T>
 const T& parsed(const Command& c) {

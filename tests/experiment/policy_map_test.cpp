@@ -15,17 +15,11 @@
 #include "fake_settings.h"
 #include "learning/weights_store.h"
 #include "temp_dir.h"
+#include "parse_for_test.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
 namespace {
-
-const InstallPaths kInstall{"/opt/pg/build/bin", "/opt/pg"};
-
-std::string errorOf(const Command& c) {
-  const auto* e = std::get_if<UsageError>(&c);
-  return e ? e->message : std::string("(no error)");
-}
 
 std::vector<std::string> namesOf(const std::vector<PolicySpec>& set) {
   std::vector<std::string> names;

@@ -9,12 +9,11 @@
 #include "experiment/util/files.h"
 #include "fake_settings.h"
 #include "temp_dir.h"
+#include "parse_for_test.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
 namespace {
-
-const InstallPaths kInstall{"/opt/pg/build/bin", "/opt/pg"};
 
 TEST(RewardOption, LearnTable1AndAblationTakeARegisteredRule) {
   const auto learn = parseCommandLine({"learn", "--out", "/r", "--reward", "goal"}, kInstall);

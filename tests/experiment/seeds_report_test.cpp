@@ -13,12 +13,11 @@
 #include "experiment/series/evaluation_series.h"
 #include "experiment/util/files.h"
 #include "temp_dir.h"
+#include "parse_for_test.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
 namespace {
-
-const InstallPaths kInstall{"/opt/pg/build/bin", "/opt/pg"};
 
 // A game of the evaluated team with the given score (sides alternate as in a series).
 GameRecord game(int number, int goals_for, int goals_against) {

@@ -13,12 +13,12 @@
 #include "experiment/util/files.h"
 #include "fake_settings.h"
 #include "temp_dir.h"
+#include "parse_for_test.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
 namespace {
 
-const InstallPaths kInstall{"/opt/pg/build/bin", "/opt/pg"};
 const fs::path kProjectEras = fs::path(PASSGRAD_SOURCE_DIR) / "conf" / "server";
 
 const GameSettings& settingsOf(const Command& c) {

@@ -11,6 +11,7 @@
 #include "experiment/util/files.h"
 #include "fake_settings.h"
 #include "stand_in_slurm.h"
+#include "parse_for_test.h"
 
 namespace pg::experiment {
 namespace fs = std::filesystem;
@@ -120,8 +121,6 @@ TEST(SlurmPolicies, AKilledTaskIsReportedAndTheSameSubmitAgainPlaysOnlyIt) {
   EXPECT_EQ(third[0].key(), "report");
   EXPECT_EQ(third[0].valueOf("--dependency="), "");
 }
-
-const InstallPaths kInstall{"/opt/pg/build/bin", "/opt/pg"};
 
 TEST(SlurmPolicies, ATaskIsAGameOfAPolicy) {
   const std::vector<std::string> map{"policies", "--out", "/tmp/map", "--policy", "u4=0,0,0,1,0", "--policy",
