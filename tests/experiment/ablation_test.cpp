@@ -67,8 +67,10 @@ TEST(AblationVariants, OneFlipPerSettingGroupPlusTheTwoProfilesUvasOtherFormatio
   const std::string other_formation = base.at("formations") == "uva-433" ? "uva-442" : "uva-433";
   EXPECT_EQ(swapped.id, "11-formation-" + other_formation);
   EXPECT_EQ(swapped_settings.at("formations"), other_formation);
-  for (const auto& [key, value] : swapped_settings)
-    if (key != "formations") EXPECT_EQ(value, base.at(key)) << key;
+  for (const auto& [key, value] : swapped_settings) {
+    if (key == "formations") continue;
+    EXPECT_EQ(value, base.at(key)) << key;
+  }
   // Both profiles pass to the goalkeeper, so that group is tested with field players only.
   EXPECT_EQ(settingsMap(variants[3].profile_text).at("pass-candidates"), "field_players");
 }

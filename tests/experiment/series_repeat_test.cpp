@@ -14,7 +14,9 @@
 // changed; these games' decision logs, episodes and weights kept their digests. It was written again
 // when the experiments began to play in the paper's server era by default (--era rcssserver-13:
 // backward dashes, 4 dash directions, more stamina, drop balls after 200 cycles, the older catch):
-// every game changed. `--era rcssserver-19` plays the server's own defaults, as before.
+// every game changed. `--era rcssserver-19` plays the server's own defaults, as before. When the era
+// began to give our server 13.2.2's catch (--catch-rules 13: no catch ban after a miss, no punch) the
+// file stayed as it was: the series' short games have no catch that misses (a full game does change).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <zlib.h>

@@ -65,6 +65,27 @@ TEST(ServerArguments, CarryTheFixedOptionsAndPorts) {
   EXPECT_EQ(std::count(real_args.begin(), real_args.end(), "--seed"), 0);
 }
 
+TEST(ServerArguments, OurOwnOptionsGoToOurServerOnlyBeforeTheParameters) {
+  GameSpec spec;
+  spec.server = "/x/soccer_server";
+  spec.out_dir = "/runs/g";
+  spec.own_server_options = {"--catch-rules", "13"};
+  spec.extra_server_args = {"server::drop_ball_time=200"};
+  PortAllocator allocator(30000, 30100);
+  const PortLease ports = allocator.acquire();
+  const auto ours = serverArguments(spec, ports);
+  const auto option = std::find(ours.begin(), ours.end(), "--catch-rules");
+  ASSERT_NE(option, ours.end());
+  ASSERT_NE(option + 1, ours.end());
+  EXPECT_EQ(*(option + 1), "13");
+  EXPECT_LT(option - ours.begin(), std::find(ours.begin(), ours.end(), "server::drop_ball_time=200") - ours.begin());
+  spec.server = "/usr/local/bin/rcssserver";  // would refuse an option it does not know
+  const auto real = serverArguments(spec, ports);
+  EXPECT_EQ(std::count(real.begin(), real.end(), "--catch-rules"), 0);
+  EXPECT_EQ(std::count(real.begin(), real.end(), "13"), 0);
+  EXPECT_EQ(std::count(real.begin(), real.end(), "server::drop_ball_time=200"), 1);
+}
+
 TEST(PlayerArguments, GoalieFirstAndPolicyOptions) {
   TeamSetup team{"PGLearn", "learn", fs::path("/w"), 10.0, 0.1, std::string("/e/mf_{unum}.csv"), {"--x", "y"},
                  std::string("/d/mf_{unum}.csv")};

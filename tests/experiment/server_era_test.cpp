@@ -37,7 +37,7 @@ std::string errorOfEra(const std::string& text) {
   const fs::path file = dir.path() / "era.conf";
   std::ofstream(file) << text;
   try {
-    eraServerArguments(file);
+    eraArguments(file);
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -64,7 +64,8 @@ TEST(ServerEra, ThePapersServerIsTheDefaultOfEveryGameCommand) {
 }
 
 TEST(ServerEra, ThePapersEraHoldsRcssserver13sDefaultsWhereTheyDifferFrom19s) {
-  const auto args = eraServerArguments(kProjectEras / "rcssserver-13.conf");
+  const auto era = eraArguments(kProjectEras / "rcssserver-13.conf");
+  const auto& args = era.parameters;
   // The values of rcssserver 13.2.2 that issue 21 lists against 19.0.0's, each as one argument.
   for (const char* expected :
        {"server::min_dash_power=-100", "server::dash_angle_step=90", "server::back_dash_rate=0.5",
@@ -72,7 +73,22 @@ TEST(ServerEra, ThePapersEraHoldsRcssserver13sDefaultsWhereTheyDifferFrom19s) {
         "player::catchable_area_l_stretch_min=1", "player::catchable_area_l_stretch_max=1",
         "server::foul_detect_probability=0"})
     EXPECT_NE(std::find(args.begin(), args.end(), expected), args.end()) << expected;
-  EXPECT_TRUE(eraServerArguments(kProjectEras / "rcssserver-19.conf").empty()) << "19's era is the server's defaults";
+  // 13.2.2's catch (no ban after a miss, no punch) is a rule of our server, not a parameter.
+  EXPECT_EQ(era.own_server_options, (std::vector<std::string>{"--catch-rules", "13"}));
+  EXPECT_EQ(std::count(args.begin(), args.end(), "soccer_server::catch_rules=13"), 0) << "not for a real rcssserver";
+  const auto nineteen = eraArguments(kProjectEras / "rcssserver-19.conf");
+  EXPECT_TRUE(nineteen.parameters.empty()) << "19's era is the server's defaults";
+  EXPECT_TRUE(nineteen.own_server_options.empty());
+}
+
+TEST(ServerEra, TheEraGivesItsCatchRuleToOurServerOnly) {
+  const TempDir dir;
+  GameSettings settings = fakeSettings(dir.path());
+  EXPECT_TRUE(ownServerOptionsOf(settings).empty()) << "no era: the server's own rule";
+  settings.era = kProjectEras / "rcssserver-13.conf";
+  const GameSpec spec = seriesGameSpec(settings, TeamSetup{}, TeamSetup{}, 1, 7, dir.path() / "g");
+  EXPECT_EQ(spec.own_server_options, (std::vector<std::string>{"--catch-rules", "13"}));
+  EXPECT_EQ(std::count(spec.extra_server_args.begin(), spec.extra_server_args.end(), "--catch-rules"), 0);
 }
 
 TEST(ServerEra, ABadEraFileIsRefusedNamingTheFileAndLine) {
@@ -85,8 +101,14 @@ TEST(ServerEra, ABadEraFileIsRefusedNamingTheFileAndLine) {
   EXPECT_NE(errorOfEra("min_dash_power = -100\n").find("era.conf:1: expected 'server::NAME = VALUE'"),
             std::string::npos);
   EXPECT_NE(errorOfEra("server::min_dash_power\n").find("era.conf:1: expected"), std::string::npos);
+  EXPECT_EQ(errorOfEra("soccer_server::catch_rules = 19\n"), "(no error)");
+  EXPECT_NE(errorOfEra("soccer_server::catch_rules = 14\n").find("era.conf:1: soccer_server::catch_rules takes 13 or 19"),
+            std::string::npos);
+  EXPECT_NE(errorOfEra("server::drop_ball_time = 200\nsoccer_server::catch = 13\n").find(
+                "era.conf:2: unknown option soccer_server::catch"),
+            std::string::npos);
   try {
-    eraServerArguments(kProjectEras / "rcssserver-7.conf");
+    eraArguments(kProjectEras / "rcssserver-7.conf");
     ADD_FAILURE() << "a missing era was read";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("rcssserver-13, rcssserver-19"), std::string::npos) << e.what();

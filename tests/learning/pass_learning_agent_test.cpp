@@ -52,7 +52,7 @@ LearningOptions optionsIn(const TempDir& dir, PolicyMode mode) {
 std::optional<EpisodeReport> feed(PassLearningAgent& agent, int from, int to, NearestToBall nearest) {
   std::optional<EpisodeReport> last;
   for (int c = from; c <= to; ++c)
-    if (auto r = agent.observeCycle({c, nearest, PlayMode::PlayOn, Side::Left})) last = r;
+    if (auto r = agent.observeCycle({c, nearest, PlayMode::PlayOn, Side::Left, std::nullopt})) last = r;
   return last;
 }
 

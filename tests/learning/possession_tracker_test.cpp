@@ -21,7 +21,7 @@ struct Script {
   std::vector<Episode> began;
 
   void at(int cycle, NearestToBall nearest) {
-    const auto update = tracker.observe({cycle, nearest, mode, side});
+    const auto update = tracker.observe({cycle, nearest, mode, side, std::nullopt});
     if (update.ended) ended.push_back(*update.ended);
     if (update.began) began.push_back(*update.began);
   }

@@ -27,4 +27,5 @@ if(TARGET soccer_server)
     SOURCES cli_test.cpp
     LIBS server_app)
   add_dependencies(server_cli_test soccer_server)
+  target_compile_definitions(server_cli_test PRIVATE PASSGRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

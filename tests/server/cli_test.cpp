@@ -120,6 +120,27 @@ TEST(ServerOptions, RejectsMalformedArguments) {
   }
 }
 
+TEST_F(CliTest, AConfFileCanSetTheCatchRulesAndTheCommandLineWins) {
+  std::ofstream(dir_ / "era.conf") << "server::drop_ball_time = 200\nsoccer_server::catch_rules = 13\n";
+  const auto era = parseServerOptions({"--conf", (dir_ / "era.conf").string()});
+  ASSERT_TRUE(era.options) << era.error;
+  EXPECT_EQ(era.options->catch_rules, CatchRules::Rcssserver13);
+  EXPECT_EQ(era.options->sp.drop_ball_time, 200);
+  const auto overridden = parseServerOptions({"--catch-rules", "19", "--conf", (dir_ / "era.conf").string()});
+  ASSERT_TRUE(overridden.options) << overridden.error;
+  EXPECT_EQ(overridden.options->catch_rules, CatchRules::Rcssserver19);
+  // The project's own era file is read as it is shipped.
+  const auto shipped = parseServerOptions({"--conf", std::string(PASSGRAD_SOURCE_DIR) + "/conf/server/rcssserver-13.conf"});
+  ASSERT_TRUE(shipped.options) << shipped.error;
+  EXPECT_EQ(shipped.options->catch_rules, CatchRules::Rcssserver13);
+  for (const char* bad : {"soccer_server::catch_rules = 12\n", "soccer_server::speed = 2\n", "team::x = 1\n"}) {
+    std::ofstream(dir_ / "bad.conf") << bad;
+    const auto r = parseServerOptions({"--conf", (dir_ / "bad.conf").string()});
+    EXPECT_FALSE(r.options) << bad;
+    EXPECT_NE(r.error.find("bad.conf:1: "), std::string::npos) << r.error;
+  }
+}
+
 TEST_F(CliTest, ReadsAConfFile) {
   std::ofstream(dir_ / "s.conf") << "# test\nserver::synch_mode = true\nhalf_time = 20\nplayer::pt_max = 2\n";
   const auto r = parseServerOptions({"--conf", (dir_ / "s.conf").string(), "server::half_time=30"});

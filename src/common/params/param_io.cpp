@@ -75,7 +75,7 @@ ParamError applyParamArgument(ServerParam& sp, PlayerParam& pp, std::string_view
 }
 
 ParamError loadParamFile(ServerParam& sp, PlayerParam& pp, const std::string& path, std::string_view default_group,
-                         ParamDiagnostics& diags) {
+                         ParamDiagnostics& diags, const OtherGroupHandler& other_group) {
   std::ifstream in(path);
   if (!in) return "cannot open parameter file '" + path + "'";
   std::string line;
@@ -95,7 +95,10 @@ ParamError loadParamFile(ServerParam& sp, PlayerParam& pp, const std::string& pa
       group = key.substr(0, sep);
       key = key.substr(sep + 2);
     }
-    if (auto err = applyGroupValue(sp, pp, group, key, trim(text.substr(eq + 1)), diags))
+    const std::string_view value = trim(text.substr(eq + 1));
+    const bool param_group = group == "server" || group == "player";
+    if (auto err = param_group || !other_group ? applyGroupValue(sp, pp, group, key, value, diags)
+                                               : other_group(group, key, value))
       return path + ":" + std::to_string(number) + ": " + *err;
   }
   return std::nullopt;

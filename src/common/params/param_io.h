@@ -4,6 +4,7 @@
 //   command-line arguments `server::name=value` / `player::name=value`, and conf files of such lines.
 // Every function reports a malformed value as an error that names the parameter; unknown names are kept
 // in the struct's `unknown` map and reported once through ParamDiagnostics.
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -58,9 +59,12 @@ ParamError applyParamArgument(ServerParam& sp, PlayerParam& pp, std::string_view
 bool isParamArgument(std::string_view argument);
 
 // A conf file: one `server::name = value` / `player::name = value` per line (or `name = value`, taken
-// to be in `default_group`), `#` starts a comment. Errors name the file and line.
+// to be in `default_group`), `#` starts a comment. Errors name the file and line. A line of another
+// group (`GROUP::name = value`) goes to `other_group` when one is given (a program's own settings in
+// the same file, e.g. soccer_server's `soccer_server::catch_rules`), and is an error otherwise.
+using OtherGroupHandler = std::function<ParamError(std::string_view group, std::string_view name, std::string_view value)>;
 ParamError loadParamFile(ServerParam& sp, PlayerParam& pp, const std::string& path, std::string_view default_group,
-                         ParamDiagnostics& diags);
+                         ParamDiagnostics& diags, const OtherGroupHandler& other_group = {});
 
 // Serialisation as the server sends it: `(server_param (name value)...)` with the entries a client of
 // `version` receives, and `(player_type (id N)(name value)...)` in the fixed field order.

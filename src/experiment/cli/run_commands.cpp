@@ -78,6 +78,7 @@ int play(const PlayCommand& c, std::ostream& out, std::ostream& log, const Progr
   spec.out_dir = c.out;
   spec.timeout = c.game.timeout;
   spec.extra_server_args = serverArgumentsOf(c.game);
+  spec.own_server_options = ownServerOptionsOf(c.game);
   PortAllocator ports = makePorts();
   const GameOutcome outcome = playGame(spec, ports, [] { return InterruptFlag::raised(); });
   const FinalScore& s = outcome.score;
@@ -402,7 +403,7 @@ void requirePrograms(const GameSettings& game) {
   requireProgram(game.server, "server");
   requireProgram(game.player, "player");
   if (!game.profile.empty()) requireProfile(game.profile);
-  if (!game.era.empty()) eraServerArguments(game.era);  // a bad era file fails here, before any game
+  if (!game.era.empty()) eraArguments(game.era);  // a bad era file fails here, before any game
 }
 
 int runCommand(const Command& command, std::ostream& out, std::ostream& log) {

@@ -231,6 +231,7 @@ std::vector<std::string> serverArguments(const GameSpec& spec, const PortLease& 
   if (isOwnServer(spec.server)) {
     args.push_back("--seed");
     args.push_back(std::to_string(spec.seed));
+    args.insert(args.end(), spec.own_server_options.begin(), spec.own_server_options.end());
   }
   args.insert(args.end(), spec.extra_server_args.begin(), spec.extra_server_args.end());
   return args;

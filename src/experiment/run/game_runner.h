@@ -47,6 +47,9 @@ struct GameSpec {
   std::filesystem::path out_dir;       // logs of this game: .rcg, .rcl, server.log, players
   std::chrono::seconds timeout{0};     // 0: derived from half_time
   std::vector<std::string> extra_server_args;
+  // Options only soccer_server takes (an era's rule that is no parameter, e.g. --catch-rules 13): given
+  // to our server before extra_server_args, and not to a real rcssserver.
+  std::vector<std::string> own_server_options;
   StartPacing pacing;
   // server::game_log_compression: the server writes the .rcg gzipped as it goes (FILE.rcg.gz); 0 = a
   // plain .rcg.

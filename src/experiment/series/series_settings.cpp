@@ -26,9 +26,13 @@ std::string eraSettingsLineOf(const GameSettings& settings) {
 }
 
 std::vector<std::string> serverArgumentsOf(const GameSettings& settings) {
-  std::vector<std::string> args = settings.era.empty() ? std::vector<std::string>{} : eraServerArguments(settings.era);
+  std::vector<std::string> args = settings.era.empty() ? std::vector<std::string>{} : eraArguments(settings.era).parameters;
   args.insert(args.end(), settings.server_args.begin(), settings.server_args.end());
   return args;
+}
+
+std::vector<std::string> ownServerOptionsOf(const GameSettings& settings) {
+  return settings.era.empty() ? std::vector<std::string>{} : eraArguments(settings.era).own_server_options;
 }
 
 GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, const TeamSetup& opponent,
@@ -50,6 +54,7 @@ GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, 
   spec.out_dir = game_dir;
   spec.timeout = settings.timeout;
   spec.extra_server_args = serverArgumentsOf(settings);
+  spec.own_server_options = ownServerOptionsOf(settings);
   spec.pacing = settings.pacing;
   // The server gzips the .rcg as it writes it: no pass over 20 MB after the game (tidyGameFolder
   // still gzips a plain .rcg, e.g. from a server without zlib). Level 1: see kSeriesLogCompression.

@@ -58,6 +58,8 @@ std::string profileSettingsLine(const GameSettings& settings);
 std::string eraSettingsLineOf(const GameSettings& settings);
 // The era's parameters followed by server_args: what a game's server gets on top of the runner's own.
 std::vector<std::string> serverArgumentsOf(const GameSettings& settings);
+// The era's options of our own server (EraArguments::own_server_options), e.g. --catch-rules 13.
+std::vector<std::string> ownServerOptionsOf(const GameSettings& settings);
 
 // A spec for one game of a series with the subject team on `subjectSide(game)`.
 GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, const TeamSetup& opponent,

@@ -1,5 +1,6 @@
 #include "experiment/series/server_era.h"
 
+#include <algorithm>
 #include <fstream>
 #include <stdexcept>
 
@@ -24,6 +25,30 @@ std::string trimmed(const std::string& text) {
                            profilesIn(era.parent_path()) + ")");
 }
 
+// The options of soccer_server an era may set: `soccer_server::NAME = VALUE` and the values it takes.
+struct OwnServerOption {
+  const char* name;
+  const char* option;
+  std::vector<std::string> values;
+};
+const std::vector<OwnServerOption>& ownServerOptions() {
+  static const std::vector<OwnServerOption> options = {{"catch_rules", "--catch-rules", {"13", "19"}}};
+  return options;
+}
+
+std::vector<std::string> ownServerOption(const std::string& name, const std::string& value, const std::string& where) {
+  for (const auto& known : ownServerOptions()) {
+    if (name != known.name) continue;
+    if (std::find(known.values.begin(), known.values.end(), value) == known.values.end()) {
+      std::string values;
+      for (const auto& v : known.values) values += (values.empty() ? "" : " or ") + v;
+      throw std::runtime_error(where + "soccer_server::" + name + " takes " + values + ", not '" + value + "'");
+    }
+    return {known.option, value};
+  }
+  throw std::runtime_error(where + "unknown option soccer_server::" + name + " (known: catch_rules)");
+}
+
 }  // namespace
 
 fs::path eraPath(const std::string& name_or_file, const fs::path& root) {
@@ -32,10 +57,10 @@ fs::path eraPath(const std::string& name_or_file, const fs::path& root) {
   return root / "conf" / "server" / (name_or_file + ".conf");
 }
 
-std::vector<std::string> eraServerArguments(const fs::path& era) {
+EraArguments eraArguments(const fs::path& era) {
   std::ifstream in(era);
   if (!in) failUnreadable(era);
-  std::vector<std::string> arguments;
+  EraArguments arguments;
   ServerParam sp;
   PlayerParam pp;
   ParamDiagnostics diags;
@@ -47,13 +72,19 @@ std::vector<std::string> eraServerArguments(const fs::path& era) {
     if (text.empty()) continue;
     const auto equals = text.find('=');
     const std::string name = equals == std::string::npos ? text : trimmed(text.substr(0, equals));
+    const std::string value = equals == std::string::npos ? std::string() : trimmed(text.substr(equals + 1));
+    if (equals != std::string::npos && name.starts_with("soccer_server::")) {
+      const auto option = ownServerOption(name.substr(std::string("soccer_server::").size()), value, where);
+      arguments.own_server_options.insert(arguments.own_server_options.end(), option.begin(), option.end());
+      continue;
+    }
     if (equals == std::string::npos || !(name.starts_with("server::") || name.starts_with("player::")))
-      throw std::runtime_error(where + "expected 'server::NAME = VALUE' or 'player::NAME = VALUE'");
-    const std::string argument = name + "=" + trimmed(text.substr(equals + 1));
+      throw std::runtime_error(where + "expected 'server::NAME = VALUE', 'player::NAME = VALUE' or 'soccer_server::NAME = VALUE'");
+    const std::string argument = name + "=" + value;
     if (auto error = applyParamArgument(sp, pp, argument, diags)) throw std::runtime_error(where + *error);
     // A misspelt name would silently leave the server's default: refuse it.
     if (!sp.unknown.empty() || !pp.unknown.empty()) throw std::runtime_error(where + "unknown parameter " + name);
-    arguments.push_back(argument);
+    arguments.parameters.push_back(argument);
   }
   return arguments;
 }

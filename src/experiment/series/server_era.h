@@ -18,11 +18,21 @@ inline constexpr const char* kDefaultEra = "rcssserver-13";
 // (relative to the current folder). Throws std::runtime_error for an empty value.
 std::filesystem::path eraPath(const std::string& name_or_file, const std::filesystem::path& root);
 
-// The file's `server::NAME = VALUE` / `player::NAME = VALUE` lines as `server::NAME=VALUE` arguments,
-// in file order; `#` starts a comment. Throws std::runtime_error naming the file (and line) when it
-// cannot be read, a line has another form, the name is not a parameter of the server, or the value
-// does not fit it.
-std::vector<std::string> eraServerArguments(const std::filesystem::path& era);
+// What an era file gives a game's server.
+struct EraArguments {
+  // Its `server::NAME = VALUE` / `player::NAME = VALUE` lines as `server::NAME=VALUE` arguments, in
+  // file order: parameters, which our server and a real rcssserver both take.
+  std::vector<std::string> parameters;
+  // Its `soccer_server::NAME = VALUE` lines as options of our server (`soccer_server::catch_rules = 13`
+  // is `--catch-rules 13`): rules of the era that are no parameter of rcssserver, so only our server
+  // gets them (a real rcssserver plays its own rule there).
+  std::vector<std::string> own_server_options;
+};
+
+// Reads an era file; `#` starts a comment. Throws std::runtime_error naming the file (and line) when it
+// cannot be read, a line has another form, the name is not a parameter (or an option) of the server,
+// or the value does not fit it.
+EraArguments eraArguments(const std::filesystem::path& era);
 
 // "era NAME fnv1a64:HEX" for the settings files of a series (resuming under another era is refused).
 std::string eraSettingsLine(const std::filesystem::path& era);

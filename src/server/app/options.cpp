@@ -28,7 +28,8 @@ std::string serverUsage() {
          "  --pregame-pause-ms MS  synch mode: minimum think phase before kick-off while players are\n"
          "                      missing (default 50, as rcssserver)\n"
          "  --catch-rules 19|13 the goalkeeper catch of rcssserver 19 (default) or of 13.2.2 (a catch\n"
-         "                      that misses the area sets no catch ban; use with conf/server/rcssserver-13.conf)\n";
+         "                      that misses the area sets no catch ban; conf/server/rcssserver-13.conf sets it\n"
+         "                      as soccer_server::catch_rules = 13)\n";
 }
 
 namespace {
@@ -53,6 +54,18 @@ std::optional<std::string> checkFixedTeamNames(const ServerParam& sp) {
   return std::nullopt;
 }
 
+// `soccer_server::NAME = VALUE` lines of a conf file: our server's own options there (an era's rule that
+// is no parameter of rcssserver, conf/server/rcssserver-13.conf), read as the command line's.
+std::optional<std::string> applyOwnOption(ServerOptions& o, std::string_view group, std::string_view name,
+                                          std::string_view value) {
+  if (group != "soccer_server")
+    return "unknown parameter group '" + std::string(group) + "' (expected server::, player:: or soccer_server::)";
+  if (name != "catch_rules") return "unknown option soccer_server::" + std::string(name) + " (known: catch_rules)";
+  if (value != "19" && value != "13") return "soccer_server::catch_rules needs 19 or 13";
+  o.catch_rules = value == "13" ? CatchRules::Rcssserver13 : CatchRules::Rcssserver19;
+  return std::nullopt;
+}
+
 }  // namespace
 
 OptionsResult parseServerOptions(const std::vector<std::string>& args) {
@@ -60,6 +73,7 @@ OptionsResult parseServerOptions(const std::vector<std::string>& args) {
   ParamDiagnostics diags;
   std::vector<std::string> assignments;
   std::vector<std::string> confs;
+  std::optional<CatchRules> command_line_catch;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const auto value = [&](const char* what) -> std::optional<std::string> {
@@ -86,7 +100,7 @@ OptionsResult parseServerOptions(const std::vector<std::string>& args) {
     } else if (a == "--catch-rules") {
       const auto v = value("19|13");
       if (!v || (*v != "19" && *v != "13")) return {std::nullopt, "--catch-rules needs 19 or 13"};
-      o.catch_rules = *v == "13" ? CatchRules::Rcssserver13 : CatchRules::Rcssserver19;
+      command_line_catch = *v == "13" ? CatchRules::Rcssserver13 : CatchRules::Rcssserver19;
     } else if (a == "--host") {
       const auto v = value("ADDR");
       if (!v || v->empty()) return {std::nullopt, "--host needs an address"};
@@ -99,8 +113,13 @@ OptionsResult parseServerOptions(const std::vector<std::string>& args) {
       return {std::nullopt, "unknown argument '" + a + "'"};
     }
   }
+  const auto own_option = [&o](std::string_view group, std::string_view name, std::string_view value) {
+    return applyOwnOption(o, group, name, value);
+  };
   for (const std::string& conf : confs)
-    if (auto err = loadParamFile(o.sp, o.pp, conf, "server", diags)) return {std::nullopt, *err};
+    if (auto err = loadParamFile(o.sp, o.pp, conf, "server", diags, own_option)) return {std::nullopt, *err};
+  // As with parameters, the command line wins over a conf file.
+  if (command_line_catch) o.catch_rules = *command_line_catch;
   for (const std::string& a : assignments)
     if (auto err = applyParamArgument(o.sp, o.pp, a, diags)) return {std::nullopt, *err};
   // rcssserver's server::random_seed is not a v19 protocol parameter; accept it as the seed.
