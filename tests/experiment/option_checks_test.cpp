@@ -94,8 +94,8 @@ TEST(OptionChecks, AnEmptyProfileOrEraIsRefusedByEveryGameCommand) {
     args.insert(args.end(), {"--era", ""});
     EXPECT_EQ(errorOf(parse(args)), "--era must not be empty") << command;
   }
-  // ablation's --against is a profile too (and reads as one when empty).
-  EXPECT_EQ(errorOf(parse({"ablation", "--out", "a", "--against", ""})), "--profile must not be empty");
+  // ablation's --against is a profile too, and an empty one is named as itself.
+  EXPECT_EQ(errorOf(parse({"ablation", "--out", "a", "--against", ""})), "--against must not be empty");
 }
 
 TEST(OptionChecks, HelpWinsOverABadOptionExceptForPlay) {

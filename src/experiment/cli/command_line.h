@@ -9,6 +9,7 @@
 
 #include "experiment/policies/policy_set.h"
 #include "experiment/run/game_runner.h"
+#include "experiment/series/evaluation_series.h"
 #include "experiment/series/series_settings.h"
 
 namespace pg::experiment {
@@ -36,14 +37,9 @@ struct LearnCommand {
   bool jobs_given = false;
 };
 
-struct EvaluateCommand {
-  GameSettings game;
+struct EvaluateCommand : GreedyPlay {
   std::optional<std::filesystem::path> weights;  // none: random-pass team
   std::filesystem::path out;
-  int games = 30;
-  int jobs = 1;
-  std::uint64_t seed = 1;
-  std::optional<double> temperature;
 };
 
 // One piece of a table1, as a cluster job runs it (experiment submit); Whole: all of it, here.
@@ -74,14 +70,9 @@ struct Table1Command {
 // One piece of a policy map, as a cluster job runs it; Whole: all of it, here.
 enum class PoliciesPart { Whole, Evaluation, Report };
 
-struct PoliciesCommand {
-  GameSettings game;
+struct PoliciesCommand : GreedyPlay {
   std::filesystem::path out;
   std::vector<PolicySpec> policies;  // policySet(): the random-pass row first
-  int games = 30;
-  int jobs = 1;
-  std::uint64_t seed = 1;
-  std::optional<double> temperature;
   PoliciesPart part = PoliciesPart::Whole;
   std::string part_policy;  // Evaluation: the policy ...
   int part_game = 0;        // ... and the game of its series

@@ -4,13 +4,9 @@ namespace pg::experiment {
 
 PolicyMapConfig policyMapConfig(const PoliciesCommand& c) {
   PolicyMapConfig config;
+  static_cast<GreedyPlay&>(config) = c;
   config.out = c.out;
   config.policies = c.policies;
-  config.games = c.games;
-  config.jobs = c.jobs;
-  config.seed = c.seed;
-  config.temperature = c.temperature;
-  config.game = c.game;
   return config;
 }
 

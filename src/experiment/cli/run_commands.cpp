@@ -131,13 +131,9 @@ int learn(const LearnCommand& c, std::ostream& log, const ProgramCheck& check_pr
 
 EvaluationConfig evaluationConfig(const EvaluateCommand& c) {
   EvaluationConfig config;
+  static_cast<GreedyPlay&>(config) = c;
   config.out = c.out;
   config.weights = c.weights;
-  config.games = c.games;
-  config.jobs = c.jobs;
-  config.seed = c.seed;
-  config.temperature = c.temperature;
-  config.game = c.game;
   return config;
 }
 

@@ -125,6 +125,8 @@ Command parseAblation(const std::vector<std::string>& args, const InstallPaths& 
   parseOptions(args, d);
   c.game = toSettings(game, install);
   c.profile_name = fs::path(game.profile).stem().string();
+  // profilePath's own message would name --profile.
+  if (against.empty()) throw ParseFailure{"--against must not be empty"};
   c.other_profile = confFileOrFail(profilePath, against, c.game.working_dir);
   c.other_name = c.other_profile.stem().string();
   if (c.other_profile == c.game.profile) throw ParseFailure{"--against must name another profile than --profile"};

@@ -38,12 +38,8 @@ EvaluationConfig policyEvaluation(const PolicyMapConfig& config, const PolicySpe
   fs::create_directories(dir);
   checkSettingsFile(dir / "policy.txt", policySettings(policy));
   EvaluationConfig e;
+  static_cast<GreedyPlay&>(e) = config;  // every policy plays the map's games, seeds and temperature
   e.out = dir;
-  e.games = config.games;
-  e.jobs = config.jobs;
-  e.seed = config.seed;
-  e.temperature = config.temperature;
-  e.game = config.game;
   if (policy.from) {
     e.weights = policy.from;
   } else if (!policy.isRandom()) {

@@ -19,14 +19,9 @@
 
 namespace pg::experiment {
 
-struct PolicyMapConfig {
+struct PolicyMapConfig : GreedyPlay {
   std::filesystem::path out;
   std::vector<PolicySpec> policies;  // policySet(): the random-pass row first
-  int games = 30;
-  int jobs = 1;
-  std::uint64_t seed = 1;
-  std::optional<double> temperature;  // greedy T; none: the player's default (0.01)
-  GameSettings game;
 };
 
 // DIR/policies/NAME

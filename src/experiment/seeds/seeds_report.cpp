@@ -155,7 +155,9 @@ void drawSeedsFig3(const fs::path& out, const std::vector<int>& seeds, int unum,
   const fs::path png = out / "fig3_seeds.png";
   std::ostringstream script;
   script << gnuplotPngHeader(terminal, png) << "set multiplot layout 2,3 title 'Fig. 3 per seed: weights of MF\\_"
-         << unum << "'\nset grid\nset key top left\nset xlabel 'episodes'\n";
+         << unum << "'\nset grid\nset key top left\nset xlabel 'episodes'\n"
+         // Five panels share the width: a run's 4 000-5 000 episodes as upright labels overlap.
+         << "set xtics rotate by -45\n";
   for (int j = 1; j <= 5; ++j) {
     script << "set title 'w" << j << "'\nplot ";
     for (std::size_t k = 0; k < data.size(); ++k)

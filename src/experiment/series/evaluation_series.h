@@ -14,14 +14,20 @@
 
 namespace pg::experiment {
 
-struct EvaluationConfig {
-  std::filesystem::path out;                   // e.g. runs/NAME/eval/10
-  std::optional<std::filesystem::path> weights; // none: the evaluated team passes at random
+// What a greedy evaluation series plays: how many games, how many at once, the seed base, the
+// temperature and the game settings. `experiment evaluate` and `experiment policies` take it from the
+// command line and hand it on to every series they run (slicing assignment), so it is held once.
+struct GreedyPlay {
   int games = 30;
   int jobs = 1;
   std::uint64_t seed = 1;
   std::optional<double> temperature;  // greedy T; none: the player's default (0.01)
   GameSettings game;
+};
+
+struct EvaluationConfig : GreedyPlay {
+  std::filesystem::path out;                   // e.g. runs/NAME/eval/10
+  std::optional<std::filesystem::path> weights; // none: the evaluated team passes at random
   // Shared with series that play at the same time (each game holds one); none: `jobs` alone decide.
   GameSlots* slots = nullptr;
   // Only this game of the series (a cluster task plays one game in a folder of its own); none: all.
