@@ -32,6 +32,7 @@ ServerApp::ServerApp(ServerOptions options, std::ostream& out, std::ostream& err
       aural_(sim_.serverParam()),
       auto_mode_(sim_.serverParam()),
       sensor_rng_(seed_ ^ 0x9E3779B97F4A7C15ULL),
+      see_places_(seed_),
       start_time_(std::time(nullptr)),
       freeform_budgets_{FreeformBudget::fromParams(sim_.serverParam()), FreeformBudget::fromParams(sim_.serverParam())} {
   sim_.setCatchRules(opt_.catch_rules);
@@ -280,8 +281,8 @@ void ServerApp::sendSensors() {
     if (!c) continue;
     const PlayerState& p = world.players[i];
     const bool active = p.enabled && p.connected;
-    if (active && p.synch_see && ++c->see_count >= synchSeeInterval(p.view_width)) {
-      c->see_count = 0;
+    if (active && p.synch_see && ++c->visual_count >= synchSeeInterval(p.view_width)) {
+      c->visual_count = 0;
       buffer_.clear();
       visual_.build(world, p.id, sensor_rng_, buffer_);
       c->socket->queue(buffer_.view(), c->peer);
@@ -304,7 +305,8 @@ void ServerApp::sendSensors() {
 }
 
 // rcssserver's visual ticks for clients without synch see (player_serializer.h, VisualTicks): a see
-// on every visual_send_interval-th tick since the client connected or last saw.
+// on every visual_send_interval-th tick since the client connected or last saw (where a client
+// connected during the pre-game hold starts counting: see_places.h).
 void ServerApp::sendVisualTicks(int ticks) {
   if (window_phase_ < 0) return;
   const WorldState& world = sim_.state();
@@ -313,8 +315,8 @@ void ServerApp::sendVisualTicks(int ticks) {
       Client* c = clients_[i].get();
       const PlayerState& p = world.players[i];
       if (!c || !p.enabled || !p.connected || p.synch_see) continue;
-      if (++c->visual_ticks < visualSendInterval(p.view_width, p.view_high)) continue;
-      c->visual_ticks = 0;
+      if (++c->visual_count < visualSendInterval(p.view_width, p.view_high)) continue;
+      c->visual_count = 0;
       buffer_.clear();
       visual_.build(world, p.id, sensor_rng_, buffer_);
       c->socket->queue(buffer_.view(), c->peer);

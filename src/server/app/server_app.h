@@ -17,6 +17,7 @@
 #include "server/app/auto_mode.h"
 #include "server/app/freeform_limits.h"
 #include "server/app/options.h"
+#include "server/app/see_places.h"
 #include "server/app/timer.h"
 #include "server/core/simulation.h"
 #include "server/log/rcg_writer.h"
@@ -77,8 +78,9 @@ class ServerApp final : public CycleLoop {
     UdpEndpoint peer;
     bool done = false;
     bool waited = false;                // sent (think) this cycle
-    int see_count = 0;                  // synch-see counter (spec 2.2), not reset by change_view
-    int visual_ticks = 0;               // without synch see: visual ticks since the last see
+    // rcssserver's one see counter: visual ticks (without synch see) or steps (with it) since the
+    // last see or the init; a change_view changes only the interval it is compared with.
+    int visual_count = 0;
     std::vector<std::string> pending;   // synch mode: datagrams kept until the step, in arrival order
     std::string init_text;              // the (init ...) that seated this player
     int clang_min = 0, clang_max = 0;   // coach-language versions declared by (clang (ver MIN MAX))
@@ -148,6 +150,7 @@ class ServerApp final : public CycleLoop {
   AutoMode auto_mode_;
   std::unique_ptr<Timer> timer_;
   std::mt19937_64 sensor_rng_;
+  SeePlaces see_places_;  // the window place of each seat that connects while the game is held
   std::time_t start_time_;
   std::unique_ptr<RcgWriter> rcg_;
   std::unique_ptr<RclWriter> rcl_;

@@ -71,6 +71,7 @@ void ServerApp::onInitPort(const UdpEndpoint& from, std::string_view bytes) {
       return;
     }
   }
+  const bool held = holdingForTeams();  // before this init, which may be the one the hold waits for
   const ConnectResult result = sim_.handleInitDatagram(text);
   if (!result.ok()) {
     init_socket_->queue(result.error, from);
@@ -92,6 +93,8 @@ void ServerApp::onInitPort(const UdpEndpoint& from, std::string_view bytes) {
   client->init_text = std::string(text);
   client->socket->connectTo(from);
   if (window_phase_ < 0) window_phase_ = 0;  // the visual tick window starts with the first player
+  if (const PlayerState& p = sim_.state().player(id); held && !p.synch_see)
+    client->visual_count = see_places_.startCount(index, window_phase_, visualSendInterval(p.view_width, p.view_high));
   poller_.add(client->socket, [this, index](const UdpEndpoint&, std::string_view b) { onPlayerDatagram(index, b); });
   clients_[static_cast<std::size_t>(index)] = std::move(client);
   client_of_peer_[from] = index;

@@ -101,10 +101,19 @@ class PlayerSerializer {
 // 270 and 300 ms). Each think phase therefore sees one tick before the step it ends (with the old
 // time) and two, one or two ticks after it, by the phase's place in the window. A client sees on
 // every visual_send_interval-th tick after it connected (normal 4, narrow 2, wide 8; halved for low
-// quality). Our window starts with the first player that connects.
+// quality). Our window starts with the first player that connects; where a player that connects
+// while a game waits for its teams starts counting: app/see_places.h.
 struct VisualTicks {
   static int afterStep(int window_phase) { return window_phase == 1 ? 1 : 2; }
   static constexpr int kBeforeStep = 1;
+  // All the ticks between the think of place `window_phase` and the next think (3, 2, 3).
+  static int ofPlace(int window_phase) { return kBeforeStep + afterStep(window_phase); }
+  // The ticks from the think of place `from` to the next think of place `to` (none when equal).
+  static int between(int from, int to) {
+    int ticks = 0;
+    for (int place = from; place != to; place = (place + 1) % 3) ticks += ofPlace(place);
+    return ticks;
+  }
 };
 
 // rcssserver's visual_send_interval of a client without synch see, in visual ticks.
