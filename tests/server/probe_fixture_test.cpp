@@ -39,7 +39,7 @@ struct Probe {
   int version;             // the player's and the trainer's
   int olcoach_version;     // 0: no online coach
   std::string server_args;  // beside the record's common settings, space-separated ("" for none)
-  std::string probe_args;   // the probe's scenario options (--coach-says-every-phase, --rival)
+  std::string probe_args = {};  // the probe's scenario options (--coach-says-every-phase, --rival)
 };
 
 void PrintTo(const Probe& probe, std::ostream* os) { *os << probe.name; }
