@@ -15,6 +15,7 @@ BodyCommand faceBall(const WorldModel& wm, double tolerance = 10.0) { return fac
 struct Executor {
   const WorldModel& wm;
   const ExecutionSettings& settings;
+  skills::UvaInterceptMemory* intercept_memory;
 
   skills::StaminaBudget positioning() const { return {settings.positioning_reserve}; }
   skills::StaminaBudget chase() const { return {settings.chase_reserve}; }
@@ -27,7 +28,7 @@ struct Executor {
     if (i.goalie_close)
       if (auto close = skills::uvaGoalieInterceptClose(wm)) return *close;
     // UvA's goalkeeper has its own close intercept (above) instead of interceptClose.
-    if (settings.uva_intercept) return skills::uvaIntercept(wm, !i.goalie_close, i.max_power);
+    if (settings.uva_intercept) return skills::uvaIntercept(wm, !i.goalie_close, i.max_power, intercept_memory);
     return skills::intercept(wm, i.urgent ? skills::StaminaBudget::unlimited() : chase(), i.max_power);
   }
   BodyCommand operator()(const intent::Pass& p) const {
@@ -60,12 +61,14 @@ struct Executor {
 
 }  // namespace
 
-BodyCommand bodyCommandFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings) {
-  return std::visit(Executor{wm, settings}, intent);
+BodyCommand bodyCommandFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings,
+                           skills::UvaInterceptMemory* intercept_memory) {
+  return std::visit(Executor{wm, settings, intercept_memory}, intent);
 }
 
-CommandSet commandsFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings) {
-  const BodyCommand body = bodyCommandFor(intent, wm, settings);
+CommandSet commandsFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings,
+                       skills::UvaInterceptMemory* intercept_memory) {
+  const BodyCommand body = bodyCommandFor(intent, wm, settings, intercept_memory);
   if (!settings.uva_look) return skills::withLook(wm, body);
   // UvA: alignNeckWithBody while searching the ball and when set up before kick-off, else the head
   // follows the ball (Player::deMeer5, BasicPlayer::turnNeckToObject).

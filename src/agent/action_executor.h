@@ -21,7 +21,11 @@ struct ExecutionSettings {
   bool uva_intercept = false;
 };
 
-BodyCommand bodyCommandFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings);
-CommandSet commandsFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings);
+// intercept_memory: what UvA's intercept keeps from one cycle to the next (its last interception
+// point); the agent owns it, null: none kept.
+BodyCommand bodyCommandFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings,
+                           skills::UvaInterceptMemory* intercept_memory = nullptr);
+CommandSet commandsFor(const Intent& intent, const WorldModel& wm, const ExecutionSettings& settings,
+                       skills::UvaInterceptMemory* intercept_memory = nullptr);
 
 }  // namespace pg

@@ -232,7 +232,7 @@ void PlayerAgent::act(bool with_done) {
   execution_.max_kicks =
       carried ? std::max(1, KickCommitment::kMaxKicks - kick_commitment_.kicksSoFar(timing_.cycleIndex())) : 3;
   kick_commitment_.record(timing_.cycleIndex(), intent);
-  CommandSet commands = commandsFor(intent, wm_, execution_);
+  CommandSet commands = commandsFor(intent, wm_, execution_, &intercept_memory_);
   // Tell the others of a kick that took place (the goalie must not catch a teammate's: back pass);
   // a kick command the server refused is not one (its counter did not rise).
   if (wm_.kickedLastStep() && !commands.say) commands.say = std::string(kKickSay);

@@ -64,6 +64,7 @@ class PlayerAgent {
   ExecutionSettings execution_;
   DecisionSettings decision_settings_;  // from the options, once
   KickCommitment kick_commitment_;
+  skills::UvaInterceptMemory intercept_memory_;  // UvA's intercept: its last interception point
   std::unique_ptr<learning::PassLearningAgent> learner_;  // midfielders only
   std::unique_ptr<PassSelector> passes_;
 

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "skills/kick_planner.h"
+#include "skills/uva_interception_point.h"
 #include "worldmodel/command.h"
 #include "worldmodel/world_model.h"
 
@@ -91,15 +92,18 @@ CommandSet withLook(const WorldModel& wm, const BodyCommand& body);
 // faster than when_to_kick * ball_accel_max (player_when_to_kick 0.9 in UvA's player.conf), else the
 // ball is stopped (freezeBall) or put in front of the body (kickBallCloseToBody) for the next cycle.
 BodyCommand uvaKickTo(const WorldModel& wm, const Vec2& target, double end_speed, double when_to_kick = 0.9);
-// BasicPlayer::intercept (WorldModel::predictCommandToInterceptBall): to our earliest interception
-// point, UvA's way: turn only when the body line misses the point by more than 0.9-3 kickable
-// distances (more when far), else one dash along the body with the power that arrives just in
-// time (getPowerForDash over the intercept's cycles); at the point, turn to body angle 0. With
-// close_part (field players; interceptClose), when the ball is under 3 cycles away: a turn to the
+// BasicPlayer::intercept (WorldModel::predictCommandToInterceptBall): to the interception point UvA
+// chooses (uva_interception_point.h: its first reachable point, or the point of the cycle before
+// while that still qualifies; kept in `memory` from one call to the next, none when null), UvA's
+// way: turn only when the body line misses the point by more than 0.9-3 kickable distances (more
+// when far), else one dash along the body with the power that arrives just in time
+// (getPowerForDash over the intercept's cycles); at the point, turn to body angle 0. With
+// close_part (field players; interceptClose), when that point is under 3 cycles away: a turn to the
 // wanted heading (+x, at the goal when far up front) if the ball still comes within reach, one dash
 // into reach when an opponent is within 3 m. max_power < max_dash_power: every dash at that power
 // (deMeer5's tired chase).
-BodyCommand uvaIntercept(const WorldModel& wm, bool close_part = true, double max_power = 100.0);
+BodyCommand uvaIntercept(const WorldModel& wm, bool close_part = true, double max_power = 100.0,
+                         UvaInterceptMemory* memory = nullptr);
 // BasicPlayer::interceptCloseGoalie, its first rule: one dash along the body line (backwards when
 // the server's min_dash_power allows it) that brings the ball's next position within catch reach.
 std::optional<BodyCommand> uvaGoalieInterceptClose(const WorldModel& wm);

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "skills/skills.h"
+#include "skills/uva_interception_point.h"
+#include "skills/uva_move_to_pos.h"
 #include "worldmodel/kick_model.h"
 
 namespace pg::skills {
@@ -149,56 +151,6 @@ BodyCommand uvaKickTo(const WorldModel& wm, const Vec2& target, double end_speed
 
 namespace {
 
-// UvA's getPowerForDash: the power that covers the along-body part of `to_target` in `cycles`
-// cycles (getFirstSpeedFromDist with the server's player_decay, at most player_speed_max, less the
-// speed we already have along the body), with the server's default dash_power_rate, as UvA computes
-// it, clipped to the powers the server takes.
-double uvaPowerForDash(const WorldModel& wm, const Vec2& to_target, int cycles) {
-  const Self& self = wm.self();
-  const ServerParam& sp = wm.serverParam();
-  const double along = rotated(to_target, -self.body).x();
-  const int n = std::max(cycles, 1);
-  const double decay = sp.player_decay;
-  double speed = along * (1.0 - decay) / (1.0 - std::pow(decay, n));
-  speed = std::min(speed, sp.player_speed_max);
-  speed -= rotated(self.vel, -self.body).x();
-  const double power = speed / (sp.dash_power_rate * std::max(self.effort, 1e-6));
-  return std::clamp(power, std::max(sp.minpower, sp.min_dash_power), std::min(sp.maxpower, sp.max_dash_power));
-}
-
-// Our position after `n` cycles without a command (UvA: predictPosAfterNrCycles(agent, n, 0)).
-Vec2 driftedPosition(const Self& self, int n, double decay) {
-  Vec2 pos = self.pos, vel = self.vel;
-  for (int i = 0; i < n; ++i) {
-    pos += vel;
-    vel *= decay;
-  }
-  return pos;
-}
-
-// UvA's predictCommandToMoveToPos for the agent (predictCommandTurnTowards, then getPowerForDash):
-// turn only when the body line misses the target by more than 0.9 (under 10 m), 2 (under 20 m) or
-// 3 (beyond) times the kickable distance, or when the target lies behind and further than 2.5 m;
-// else dash along the body so as to arrive in `cycles` cycles. (UvA's other turn condition,
-// |angle| > player_when_to_turn, compares a constant 180 by operator precedence and always holds.)
-BodyCommand uvaMoveToPos(const WorldModel& wm, const Vec2& target, int cycles) {
-  const Self& self = wm.self();
-  const ServerParam& sp = wm.serverParam();
-  const double kick_dist = self.kickableArea(sp);
-  const Vec2 pred = driftedPosition(self, std::min(cycles, 4), self.type.player_decay);
-  const Vec2 heading = polar(1.0, self.body);
-  const Vec2 rel = target - pred;
-  const double off_line = std::fabs(heading.x() * rel.y() - heading.y() * rel.x());
-  const double angle = (directionOf(rel) - self.body).degrees();
-  const double dist = (self.pos - target).norm();
-  const double ratio = dist > 20.0 ? 3.0 : (dist > 10.0 ? 2.0 : 0.9);
-  if (off_line > ratio * kick_dist || (rel.norm() > 2.5 && std::fabs(angle) > 90.0))
-    return BodyCommand::turn(turnMomentFor(angle, self, sp));
-  const double power = uvaPowerForDash(wm, target - self.pos, cycles);
-  if (std::fabs(power) < 1e-9) return BodyCommand::none();
-  return BodyCommand::dash(power, 0.0);
-}
-
 // The heading UvA wants when it gets the ball (interceptClose): towards +x, or at the opponent goal
 // when far up front (x > PENALTY_X - 5).
 AngleDeg uvaInterceptHeading(const Self& self) {
@@ -240,7 +192,7 @@ std::optional<BodyCommand> uvaInterceptClose(const WorldModel& wm) {
     Vec2 s2 = self_next + heading * (-b_half + std::sqrt(disc));
     if (s2.x() > s1.x()) std::swap(s1, s2);
     for (const Vec2& s_point : {s1, s2}) {
-      const double power = uvaPowerForDash(wm, s_point - self.pos, 1);
+      const double power = uvaPowerForDash(self, sp, s_point - self.pos, 1);
       if (reaches(power)) {
         dash = BodyCommand::dash(power, 0.0);
         break;
@@ -248,7 +200,7 @@ std::optional<BodyCommand> uvaInterceptClose(const WorldModel& wm) {
     }
   }
   if (!dash) {
-    const double power = uvaPowerForDash(wm, ball_next - self.pos, 1);
+    const double power = uvaPowerForDash(self, sp, ball_next - self.pos, 1);
     if (reaches(power)) dash = BodyCommand::dash(power, 0.0);
   }
   if (opponent_close && dash) return dash;
@@ -260,22 +212,23 @@ std::optional<BodyCommand> uvaInterceptClose(const WorldModel& wm) {
 
 }  // namespace
 
-BodyCommand uvaIntercept(const WorldModel& wm, bool close_part, double max_power) {
+BodyCommand uvaIntercept(const WorldModel& wm, bool close_part, double max_power, UvaInterceptMemory* memory) {
   if (wm.ballKickable()) return BodyCommand::none();
   const Self& self = wm.self();
   const ServerParam& sp = wm.serverParam();
-  const InterceptResult r = wm.selfIntercept();
-  const int cycles = r.cycles >= 0 ? r.cycles : kInterceptHorizon;
-  const Vec2 target = r.cycles >= 0 ? r.ball_pos : wm.ballPositionIn(kInterceptHorizon);
+  const std::optional<Vec2> previous = memory ? rememberedPoint(*memory, wm.time()) : std::nullopt;
+  const UvaInterceptChoice choice = chooseUvaInterceptionPoint(self, sp, wm.ball().pos, wm.ball().vel, previous);
+  // UvA remembers the point it chose, whatever it then sends.
+  if (memory) *memory = UvaInterceptMemory{choice.point, wm.time()};
   BodyCommand cmd = BodyCommand::none();
-  if (close_part && cycles < 3) {
+  if (close_part && choice.cycles < 3) {
     if (auto close = uvaInterceptClose(wm)) cmd = *close;
   }
   if (cmd.empty()) {
     // Already (nearly) where the ball will be: UvA does not move and turns to body angle 0.
-    if ((driftedPosition(self, std::min(cycles, 4), self.type.player_decay) - target).norm() < 0.5)
+    if ((uvaDriftedPosition(self, std::min(choice.cycles, 4)) - choice.point).norm() < 0.5)
       return turnBodyTo(wm, self.pos + self.vel + polar(1.0, AngleDeg(0.0)));
-    cmd = uvaMoveToPos(wm, target, cycles);
+    cmd = uvaMoveToPos(self, sp, choice.point, choice.cycles);
   }
   // deMeer5's tired chase sets the dash power outright (30 * recovery).
   if (cmd.kind == BodyCommand::Kind::Dash && max_power < sp.max_dash_power) cmd.power = max_power;

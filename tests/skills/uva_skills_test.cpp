@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "skills/skills.h"
+#include "skills/uva_move_to_pos.h"
 
 namespace pg::skills {
 namespace {
@@ -157,6 +158,38 @@ TEST(UvaSkills, ABallThatComesIntoReachIsAwaitedTurnedToTheKickHeadingUnlessAnOp
   EXPECT_GT(dash.power, 0.0);
   // The goalkeeper's variant has no such close part (its own interceptCloseGoalie comes first).
   EXPECT_NE(uvaIntercept(up_front, false).kind, BodyCommand::Kind::Turn);
+}
+
+
+TEST(UvaSkills, TheInterceptRemembersItsPointAndRunsForTheRememberedOne) {
+  // The ball 10 m ahead, 3.4 deg off the body, rolling at us at 1.2 m/cycle: UvA's first reachable
+  // point some cycles ahead. The intercept stores the point it chose and when.
+  const WorldModel wm = fieldPlayerScene(Vec2(-10, 0), 10.0, 3.4, -1.2, 0.0);
+  const UvaInterceptChoice fresh =
+      chooseUvaInterceptionPoint(wm.self(), wm.serverParam(), wm.ball().pos, wm.ball().vel, std::nullopt);
+  ASSERT_GT(fresh.first, 2);
+  UvaInterceptMemory memory;
+  const BodyCommand first = uvaIntercept(wm, true, 100.0, &memory);
+  ASSERT_TRUE(memory.point.has_value());
+  EXPECT_LT((*memory.point - fresh.point).norm(), 1e-9);
+  EXPECT_EQ(memory.when, wm.time());
+  EXPECT_EQ(first.kind, uvaMoveToPos(wm.self(), wm.serverParam(), fresh.point, fresh.cycles).kind);
+  // Remembered from the cycle before: a point the ball reaches three cycles later, which qualifies as
+  // UvA's old point; the run is planned to arrive then, so the dash is the power for those cycles.
+  const Vec2 later = wm.ballPositionIn(fresh.first + 3);
+  UvaInterceptMemory kept{later, GameTime{wm.cycle() - 1, 0}};
+  const UvaInterceptChoice old =
+      chooseUvaInterceptionPoint(wm.self(), wm.serverParam(), wm.ball().pos, wm.ball().vel, later);
+  ASSERT_EQ(old.cycles, fresh.first + 3);
+  const BodyCommand toward_old = uvaIntercept(wm, true, 100.0, &kept);
+  const BodyCommand expected = uvaMoveToPos(wm.self(), wm.serverParam(), old.point, old.cycles);
+  EXPECT_EQ(toward_old.kind, expected.kind);
+  EXPECT_DOUBLE_EQ(toward_old.power, expected.power);
+  EXPECT_LT((*kept.point - old.point).norm(), 1e-9);
+  // The same memory three cycles old is forgotten: the first point again.
+  UvaInterceptMemory stale{later, GameTime{wm.cycle() - 3, 0}};
+  uvaIntercept(wm, true, 100.0, &stale);
+  EXPECT_LT((*stale.point - fresh.point).norm(), 1e-9);
 }
 
 }  // namespace
