@@ -132,6 +132,10 @@ TEST(SeriesRepeat, ASeededSeriesPlaysTheGamesOfTheDigestFile) {
                 (dir.path() / "eval").string()), 0);
   ASSERT_EQ(run(experiment + " learn --profile passgrad --games 1 --half-time 30 --seed 7 --out " +
                 (dir.path() / "learn").string()), 0);
+  // And one game of the default base team (uva2003: the original's rules, UvA's intercept and
+  // interception point, the paper's server era), so that a change of the default's play shows too.
+  ASSERT_EQ(run(experiment + " evaluate --profile uva2003 --weights none --games 1 --half-time 30 --seed 7 --out " +
+                (dir.path() / "eval-uva2003").string()), 0);
 
   std::string text;
   for (const auto& [name, digest] : digests(dir.path())) text += name + ' ' + digest + '\n';
