@@ -35,6 +35,7 @@ target_compile_options(server_net PUBLIC -Wno-null-dereference)
 # The server process needs the simulation core (server-core's target).
 if(TARGET server_core)
   add_library(server_app
+    app/command_order.cpp
     app/options.cpp
     app/server_app.cpp
     app/server_clients.cpp

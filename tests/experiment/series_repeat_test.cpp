@@ -17,6 +17,9 @@
 // every game changed. `--era rcssserver-19` plays the server's own defaults, as before. When the era
 // began to give our server 13.2.2's catch (--catch-rules 13: no catch ban after a miss, no punch) the
 // file stayed as it was: the series' short games have no catch that misses (a full game does change).
+// It was written again when our server began to execute one think phase's player commands in a
+// seeded shuffled order each cycle (--command-order shuffled, the new default) instead of left 1-11
+// then right 1-11: every game changed.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <zlib.h>

@@ -18,6 +18,11 @@ if(TARGET server_app)
     LIBS server_app)
 endif()
 if(TARGET server_app)
+  passgrad_add_test(server_command_order_test
+    SOURCES command_order_test.cpp
+    LIBS server_app)
+endif()
+if(TARGET server_app)
   passgrad_add_test(server_game_test SERIAL
     SOURCES game_test.cpp
     LIBS server_app)

@@ -29,7 +29,10 @@ std::string serverUsage() {
          "                      missing (default 50, as rcssserver)\n"
          "  --catch-rules 19|13 the goalkeeper catch of rcssserver 19 (default) or of 13.2.2 (a catch\n"
          "                      that misses the area sets no catch ban; conf/server/rcssserver-13.conf sets it\n"
-         "                      as soccer_server::catch_rules = 13)\n";
+         "                      as soccer_server::catch_rules = 13)\n"
+         "  --command-order shuffled|sides  synch mode: the order in which one think phase's player\n"
+         "                      commands are executed; shuffled (default) = a fresh order each cycle drawn\n"
+         "                      from the seed, sides = left 1-11 then right 1-11 (soccer_server::command_order)\n";
 }
 
 namespace {
@@ -60,7 +63,14 @@ std::optional<std::string> applyOwnOption(ServerOptions& o, std::string_view gro
                                           std::string_view value) {
   if (group != "soccer_server")
     return "unknown parameter group '" + std::string(group) + "' (expected server::, player:: or soccer_server::)";
-  if (name != "catch_rules") return "unknown option soccer_server::" + std::string(name) + " (known: catch_rules)";
+  if (name == "command_order") {
+    const auto order = parseCommandOrder(value);
+    if (!order) return "soccer_server::command_order needs shuffled or sides";
+    o.command_order = *order;
+    return std::nullopt;
+  }
+  if (name != "catch_rules")
+    return "unknown option soccer_server::" + std::string(name) + " (known: catch_rules, command_order)";
   if (value != "19" && value != "13") return "soccer_server::catch_rules needs 19 or 13";
   o.catch_rules = value == "13" ? CatchRules::Rcssserver13 : CatchRules::Rcssserver19;
   return std::nullopt;
@@ -74,6 +84,7 @@ OptionsResult parseServerOptions(const std::vector<std::string>& args) {
   std::vector<std::string> assignments;
   std::vector<std::string> confs;
   std::optional<CatchRules> command_line_catch;
+  std::optional<CommandOrder> command_line_order;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const auto value = [&](const char* what) -> std::optional<std::string> {
@@ -101,6 +112,11 @@ OptionsResult parseServerOptions(const std::vector<std::string>& args) {
       const auto v = value("19|13");
       if (!v || (*v != "19" && *v != "13")) return {std::nullopt, "--catch-rules needs 19 or 13"};
       command_line_catch = *v == "13" ? CatchRules::Rcssserver13 : CatchRules::Rcssserver19;
+    } else if (a == "--command-order") {
+      const auto v = value("shuffled|sides");
+      const auto order = v ? parseCommandOrder(*v) : std::nullopt;
+      if (!order) return {std::nullopt, "--command-order needs shuffled or sides"};
+      command_line_order = order;
     } else if (a == "--host") {
       const auto v = value("ADDR");
       if (!v || v->empty()) return {std::nullopt, "--host needs an address"};
@@ -120,6 +136,7 @@ OptionsResult parseServerOptions(const std::vector<std::string>& args) {
     if (auto err = loadParamFile(o.sp, o.pp, conf, "server", diags, own_option)) return {std::nullopt, *err};
   // As with parameters, the command line wins over a conf file.
   if (command_line_catch) o.catch_rules = *command_line_catch;
+  if (command_line_order) o.command_order = *command_line_order;
   for (const std::string& a : assignments)
     if (auto err = applyParamArgument(o.sp, o.pp, a, diags)) return {std::nullopt, *err};
   // rcssserver's server::random_seed is not a v19 protocol parameter; accept it as the seed.

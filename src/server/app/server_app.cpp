@@ -32,6 +32,8 @@ ServerApp::ServerApp(ServerOptions options, std::ostream& out, std::ostream& err
       aural_(sim_.serverParam()),
       auto_mode_(sim_.serverParam()),
       sensor_rng_(seed_ ^ 0x9E3779B97F4A7C15ULL),
+      // Its own stream, so that the order's draws leave the simulation's and the sensors' alone.
+      command_order_(opt_.command_order, seed_ ^ 0xC2B2AE3D27D4EB4FULL),
       start_time_(std::time(nullptr)),
       freeform_budgets_{FreeformBudget::fromParams(sim_.serverParam()), FreeformBudget::fromParams(sim_.serverParam())} {
   sim_.setCatchRules(opt_.catch_rules);

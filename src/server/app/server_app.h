@@ -148,6 +148,7 @@ class ServerApp final : public CycleLoop {
   AutoMode auto_mode_;
   std::unique_ptr<Timer> timer_;
   std::mt19937_64 sensor_rng_;
+  ExecutionOrder command_order_;  // synch mode: each step's order of the players' pending commands
   std::time_t start_time_;
   std::unique_ptr<RcgWriter> rcg_;
   std::unique_ptr<RclWriter> rcl_;

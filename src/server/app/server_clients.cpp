@@ -147,8 +147,8 @@ void ServerApp::onPlayerDatagram(int index, std::string_view bytes) {
   Client* c = clients_[static_cast<std::size_t>(index)].get();
   if (!c || bytes.empty()) return;
   if (sim_.serverParam().synch_mode) {
-    // Kept until the step and executed in player order, so that a seeded game does not depend on
-    // the order in which datagrams of one think phase happen to arrive.
+    // Kept until the step and executed there in the cycle's execution order (command_order.h), so
+    // that a seeded game does not depend on the order in which datagrams happen to arrive.
     c->pending.emplace_back(bytes);
     if (endsThinkPhase(withoutTerminator(bytes))) c->done = true;
     return;
@@ -187,7 +187,10 @@ void ServerApp::executePlayer(int index, std::string_view bytes) {
 }
 
 void ServerApp::executePending() {
-  for (std::size_t i = 0; i < clients_.size(); ++i) {
+  // One draw per step for all slots, whoever sent something: the order of a cycle depends on the
+  // seed and the cycle only, not on which players spoke.
+  for (const int slot : command_order_.next(static_cast<int>(clients_.size()))) {
+    const auto i = static_cast<std::size_t>(slot);
     if (!clients_[i] || clients_[i]->pending.empty()) continue;
     auto pending = std::move(clients_[i]->pending);
     clients_[i]->pending.clear();
