@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -36,19 +38,39 @@ TEST(CommandOrder, TheCommandLineAndTheConfSetItAndBadValuesAreRefused) {
   EXPECT_FALSE(parsed.options);
   EXPECT_NE(parsed.error.find("--command-order needs shuffled or sides"), std::string::npos);
   EXPECT_FALSE(parseServerOptions({"--command-order"}).options);
+  // A conf file's soccer_server::command_order, overridden by the command line.
+  const std::string conf = ::testing::TempDir() + "command_order_test.conf";
+  {
+    std::ofstream out(conf);
+    out << "soccer_server::command_order = sides\n";
+  }
+  parsed = parseServerOptions({"--conf", conf});
+  ASSERT_TRUE(parsed.options) << parsed.error;
+  EXPECT_EQ(parsed.options->command_order, CommandOrder::Sides);
+  parsed = parseServerOptions({"--conf", conf, "--command-order", "shuffled"});
+  ASSERT_TRUE(parsed.options) << parsed.error;
+  EXPECT_EQ(parsed.options->command_order, CommandOrder::Shuffled);
+  {
+    std::ofstream out(conf);
+    out << "soccer_server::command_order = arrival\n";
+  }
+  parsed = parseServerOptions({"--conf", conf});
+  EXPECT_FALSE(parsed.options);
+  EXPECT_NE(parsed.error.find("soccer_server::command_order needs shuffled or sides"), std::string::npos) << parsed.error;
+  std::remove(conf.c_str());
 }
 
 TEST(CommandOrder, SidesIsLeftOneToElevenThenRightEveryCycle) {
   ExecutionOrder order(CommandOrder::Sides, 7);
   std::vector<int> expected(kSlots);
   for (int i = 0; i < kSlots; ++i) expected[static_cast<std::size_t>(i)] = i;
-  for (int cycle = 0; cycle < 5; ++cycle) EXPECT_EQ(order.next(kSlots), expected);
+  for (int cycle = 0; cycle < 5; ++cycle) EXPECT_EQ(order.forCycle(kSlots, cycle, 0), expected);
 }
 
 TEST(CommandOrder, EachShuffledCycleIsAPermutationOfAllSlots) {
   ExecutionOrder order(CommandOrder::Shuffled, 11);
   for (int cycle = 0; cycle < 200; ++cycle) {
-    std::vector<int> o = order.next(kSlots);
+    std::vector<int> o = order.forCycle(kSlots, cycle / 4, cycle % 4);
     std::sort(o.begin(), o.end());
     for (int i = 0; i < kSlots; ++i) ASSERT_EQ(o[static_cast<std::size_t>(i)], i);
   }
@@ -56,18 +78,24 @@ TEST(CommandOrder, EachShuffledCycleIsAPermutationOfAllSlots) {
 
 TEST(CommandOrder, TheSameSeedGivesTheSameOrdersAndAnotherSeedOthers) {
   ExecutionOrder a(CommandOrder::Shuffled, 5), b(CommandOrder::Shuffled, 5), c(CommandOrder::Shuffled, 6);
+  // b is asked for more cycles first (as pre-game steps that wait for the teams would): a cycle's
+  // order depends on the seed and the cycle only.
+  for (int extra = 0; extra < 7; ++extra) b.forCycle(kSlots, 0, extra);
   int same_as_other_seed = 0, same_as_previous = 0;
   std::vector<int> previous;
   for (int cycle = 0; cycle < 100; ++cycle) {
-    const std::vector<int> oa = a.next(kSlots);
-    EXPECT_EQ(oa, b.next(kSlots)) << "cycle " << cycle;
-    same_as_other_seed += oa == c.next(kSlots) ? 1 : 0;
+    const std::vector<int> oa = a.forCycle(kSlots, cycle, 0);
+    EXPECT_EQ(oa, b.forCycle(kSlots, cycle, 0)) << "cycle " << cycle;
+    EXPECT_EQ(oa, a.forCycle(kSlots, cycle, 0)) << "cycle " << cycle << " asked again";
+    same_as_other_seed += oa == c.forCycle(kSlots, cycle, 0) ? 1 : 0;
     same_as_previous += oa == previous ? 1 : 0;
     previous = oa;
   }
   // 22! orders: two draws that agree by chance are as good as impossible.
   EXPECT_EQ(same_as_other_seed, 0);
   EXPECT_EQ(same_as_previous, 0);  // a fresh order every cycle
+  // Stoppage cycles (the time stands) get fresh orders too.
+  EXPECT_NE(a.forCycle(kSlots, 40, 0), a.forCycle(kSlots, 40, 1));
 }
 
 TEST(CommandOrder, BothSidesComeFirstAboutEquallyOftenAndEverySlotEquallyOften) {
@@ -76,7 +104,7 @@ TEST(CommandOrder, BothSidesComeFirstAboutEquallyOftenAndEverySlotEquallyOften) 
   int left_first = 0, keeper_before_opponent = 0;
   std::vector<int> first_slot(kSlots, 0);
   for (int cycle = 0; cycle < kCycles; ++cycle) {
-    const std::vector<int>& o = order.next(kSlots);
+    const std::vector<int>& o = order.forCycle(kSlots, cycle, 0);
     left_first += o.front() < kTeamSize ? 1 : 0;
     ++first_slot[static_cast<std::size_t>(o.front())];
     // The right keeper (slot 11) against the left number 9 (slot 8).
@@ -177,7 +205,7 @@ void expectCatchHolds(const Outcome& o, Side keeper_side) {
 std::vector<int> firstShuffledOrderWith(int a, int b, std::uint64_t seed) {
   ExecutionOrder order(CommandOrder::Shuffled, seed);
   for (int cycle = 0; cycle < 100; ++cycle) {
-    const std::vector<int>& o = order.next(kSlots);
+    const std::vector<int>& o = order.forCycle(kSlots, cycle, 0);
     if (std::find(o.begin(), o.end(), a) < std::find(o.begin(), o.end(), b)) return o;
   }
   ADD_FAILURE() << "no such order in 100 cycles";
@@ -186,7 +214,7 @@ std::vector<int> firstShuffledOrderWith(int a, int b, std::uint64_t seed) {
 
 TEST(CommandOrderDecides, UnderSidesALeftFoulTackleAlwaysFreezesTheRightKeeperBeforeItsCatch) {
   ExecutionOrder sides(CommandOrder::Sides, 1);
-  const Outcome o = playDuel(Side::Right, Other::OpponentFoulTackle, sides.next(kSlots));
+  const Outcome o = playDuel(Side::Right, Other::OpponentFoulTackle, sides.forCycle(kSlots, 1, 0));
   EXPECT_TRUE(o.keeper_frozen);
   EXPECT_FALSE(o.keeper_caught);
   EXPECT_NE(o.mode, PlayMode::FreeKickRight);
@@ -194,7 +222,7 @@ TEST(CommandOrderDecides, UnderSidesALeftFoulTackleAlwaysFreezesTheRightKeeperBe
 
 TEST(CommandOrderDecides, UnderSidesTheLeftKeepersCatchAlwaysComesFirstAndHoldsAgainstARightFoulTackle) {
   ExecutionOrder sides(CommandOrder::Sides, 1);
-  const Outcome o = playDuel(Side::Left, Other::OpponentFoulTackle, sides.next(kSlots));
+  const Outcome o = playDuel(Side::Left, Other::OpponentFoulTackle, sides.forCycle(kSlots, 1, 0));
   EXPECT_FALSE(o.keeper_frozen);
   expectCatchHolds(o, Side::Left);
 }
@@ -218,7 +246,7 @@ TEST(CommandOrderDecides, ATeammatesKickAfterTheCatchUndoesItBeforeItLeavesNothi
   // Under sides a keeper (number 1) always precedes its teammates: every such catch is undone.
   ExecutionOrder sides(CommandOrder::Sides, 1);
   for (const Side side : {Side::Left, Side::Right}) {
-    const Outcome o = playDuel(side, Other::TeammateKick, sides.next(kSlots));
+    const Outcome o = playDuel(side, Other::TeammateKick, sides.forCycle(kSlots, 1, 0));
     EXPECT_TRUE(o.keeper_caught);
     EXPECT_EQ(o.mode, PlayMode::PlayOn);
     EXPECT_GT(o.ball_speed, 1.0);  // kicked out of the keeper's hands

@@ -13,27 +13,46 @@ std::optional<CommandOrder> parseCommandOrder(std::string_view text) {
 
 std::string_view toString(CommandOrder order) { return order == CommandOrder::Sides ? "sides" : "shuffled"; }
 
-ExecutionOrder::ExecutionOrder(CommandOrder order, std::uint64_t seed) : order_(order), rng_(seed) {}
+ExecutionOrder::ExecutionOrder(CommandOrder order, std::uint64_t seed) : order_(order), seed_(seed) {}
 
-std::uint64_t ExecutionOrder::uniformUpTo(std::uint64_t bound) {
-  const std::uint64_t range = bound + 1;
-  if (range == 0) return rng_();
-  // The largest multiple of range that fits, so every residue is equally likely.
-  const std::uint64_t limit = std::mt19937_64::max() - std::mt19937_64::max() % range;
-  std::uint64_t x = rng_();
-  while (x >= limit) x = rng_();
-  return x % range;
-}
+namespace {
 
-const std::vector<int>& ExecutionOrder::next(int n) {
+// SplitMix64: a small, well-mixed generator whose every output is specified (std::shuffle and
+// std::uniform_int_distribution are implementation-defined, so their orders would differ between
+// standard libraries).
+struct SplitMix64 {
+  std::uint64_t state;
+  std::uint64_t operator()() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  // Uniform in [0, bound] by rejection.
+  std::uint64_t upTo(std::uint64_t bound) {
+    const std::uint64_t range = bound + 1;
+    const std::uint64_t limit = ~std::uint64_t{0} - ~std::uint64_t{0} % range;
+    std::uint64_t x = (*this)();
+    while (x >= limit) x = (*this)();
+    return x % range;
+  }
+};
+
+}  // namespace
+
+const std::vector<int>& ExecutionOrder::forCycle(int n, int time, int stoppage) {
   slots_.resize(static_cast<std::size_t>(n < 0 ? 0 : n));
   std::iota(slots_.begin(), slots_.end(), 0);
-  if (order_ == CommandOrder::Shuffled) {
-    // Fisher-Yates from the back.
-    for (std::size_t i = slots_.size(); i > 1; --i) {
-      const auto j = static_cast<std::size_t>(uniformUpTo(i - 1));
-      std::swap(slots_[i - 1], slots_[j]);
-    }
+  if (order_ != CommandOrder::Shuffled) return slots_;
+  // The cycle's own stream: the seed, then the time and the stoppage count, each mixed in.
+  SplitMix64 mix{seed_};
+  const std::uint64_t cycle =
+      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(time)) << 32) | static_cast<std::uint32_t>(stoppage);
+  SplitMix64 rng{mix() ^ cycle};
+  rng.state = rng();
+  for (std::size_t i = slots_.size(); i > 1; --i) {  // Fisher-Yates from the back
+    const auto j = static_cast<std::size_t>(rng.upTo(i - 1));
+    std::swap(slots_[i - 1], slots_[j]);
   }
   return slots_;
 }

@@ -11,8 +11,8 @@
 //
 // Ours keeps every datagram of the phase until the step, so that a seeded game does not depend on
 // arrival timing, and executes them player by player in one of these orders:
-//  - Shuffled (the default): a permutation of the player slots drawn afresh each cycle from a
-//    generator seeded by the server's seed, so a seeded game still repeats. It is rcssserver's order
+//  - Shuffled (the default): a permutation of the player slots drawn afresh each cycle from the
+//    server's seed and the cycle (time and stoppage count), so a seeded game still repeats. It is rcssserver's order
 //    when every datagram already waits at one poll, and, like arrival order between two mirrored
 //    teams, favours neither side.
 //  - Sides: the slot order, left 1-11 then right 1-11 (the order before issue 26). A left player's
@@ -22,7 +22,6 @@
 // answers late, docs/fidelity.md); only executing on arrival would, at the price of repeatability.
 #include <cstdint>
 #include <optional>
-#include <random>
 #include <string_view>
 #include <vector>
 
@@ -37,17 +36,15 @@ class ExecutionOrder {
  public:
   ExecutionOrder(CommandOrder order, std::uint64_t seed);
 
-  // This cycle's order of the slots 0..n-1 (one draw per call, so per step).
-  const std::vector<int>& next(int n);
+  // The order of the slots 0..n-1 in the cycle (time, stoppage). A function of the seed and the
+  // cycle only, not of how many steps came before: the steps that wait for the teams before the
+  // kick-off are as many as the connection timing makes them, and a seeded game must not see them.
+  const std::vector<int>& forCycle(int n, int time, int stoppage);
   CommandOrder order() const { return order_; }
 
  private:
-  // A uniform integer in [0, bound] by rejection, so that the order is the same with every standard
-  // library (std::shuffle and std::uniform_int_distribution are implementation-defined).
-  std::uint64_t uniformUpTo(std::uint64_t bound);
-
   CommandOrder order_;
-  std::mt19937_64 rng_;
+  std::uint64_t seed_;
   std::vector<int> slots_;
 };
 

@@ -32,7 +32,7 @@ std::string serverUsage() {
          "                      as soccer_server::catch_rules = 13)\n"
          "  --command-order shuffled|sides  synch mode: the order in which one think phase's player\n"
          "                      commands are executed; shuffled (default) = a fresh order each cycle drawn\n"
-         "                      from the seed, sides = left 1-11 then right 1-11 (soccer_server::command_order)\n";
+         "                      from the seed and the cycle, sides = left 1-11 then right 1-11 (soccer_server::command_order)\n";
 }
 
 namespace {

@@ -187,9 +187,9 @@ void ServerApp::executePlayer(int index, std::string_view bytes) {
 }
 
 void ServerApp::executePending() {
-  // One draw per step for all slots, whoever sent something: the order of a cycle depends on the
-  // seed and the cycle only, not on which players spoke.
-  for (const int slot : command_order_.next(static_cast<int>(clients_.size()))) {
+  // All slots, whoever sent something: the order of a cycle depends on the seed and the cycle only.
+  const GameState& g = sim_.state().game;
+  for (const int slot : command_order_.forCycle(static_cast<int>(clients_.size()), g.time, g.stoppage)) {
     const auto i = static_cast<std::size_t>(slot);
     if (!clients_[i] || clients_[i]->pending.empty()) continue;
     auto pending = std::move(clients_[i]->pending);
