@@ -95,7 +95,8 @@ TEST(CommandOrder, TheSameSeedGivesTheSameOrdersAndAnotherSeedOthers) {
   EXPECT_EQ(same_as_other_seed, 0);
   EXPECT_EQ(same_as_previous, 0);  // a fresh order every cycle
   // Stoppage cycles (the time stands) get fresh orders too.
-  EXPECT_NE(a.forCycle(kSlots, 40, 0), a.forCycle(kSlots, 40, 1));
+  const std::vector<int> standing = a.forCycle(kSlots, 40, 0);  // a copy: forCycle reuses its vector
+  EXPECT_NE(standing, a.forCycle(kSlots, 40, 1));
 }
 
 TEST(CommandOrder, BothSidesComeFirstAboutEquallyOftenAndEverySlotEquallyOften) {
