@@ -77,8 +77,7 @@ int play(const PlayCommand& c, std::ostream& out, std::ostream& log, const Progr
   spec.half_time = c.game.half_time;
   spec.out_dir = c.out;
   spec.timeout = c.game.timeout;
-  spec.extra_server_args = serverArgumentsOf(c.game);
-  spec.own_server_options = ownServerOptionsOf(c.game);
+  setServerArguments(spec, c.game);
   PortAllocator ports = makePorts();
   const GameOutcome outcome = playGame(spec, ports, [] { return InterruptFlag::raised(); });
   const FinalScore& s = outcome.score;

@@ -25,14 +25,24 @@ std::string eraSettingsLineOf(const GameSettings& settings) {
   return settings.era.empty() ? std::string() : eraSettingsLine(settings.era);
 }
 
+void setServerArguments(GameSpec& spec, const GameSettings& settings) {
+  // One read of the era file gives both its parameters and its options of our server.
+  EraArguments era = settings.era.empty() ? EraArguments{} : eraArguments(settings.era);
+  spec.extra_server_args = std::move(era.parameters);
+  spec.extra_server_args.insert(spec.extra_server_args.end(), settings.server_args.begin(), settings.server_args.end());
+  spec.own_server_options = std::move(era.own_server_options);
+}
+
 std::vector<std::string> serverArgumentsOf(const GameSettings& settings) {
-  std::vector<std::string> args = settings.era.empty() ? std::vector<std::string>{} : eraArguments(settings.era).parameters;
-  args.insert(args.end(), settings.server_args.begin(), settings.server_args.end());
-  return args;
+  GameSpec spec;
+  setServerArguments(spec, settings);
+  return spec.extra_server_args;
 }
 
 std::vector<std::string> ownServerOptionsOf(const GameSettings& settings) {
-  return settings.era.empty() ? std::vector<std::string>{} : eraArguments(settings.era).own_server_options;
+  GameSpec spec;
+  setServerArguments(spec, settings);
+  return spec.own_server_options;
 }
 
 GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, const TeamSetup& opponent,
@@ -53,8 +63,7 @@ GameSpec seriesGameSpec(const GameSettings& settings, const TeamSetup& subject, 
   spec.half_time = settings.half_time;
   spec.out_dir = game_dir;
   spec.timeout = settings.timeout;
-  spec.extra_server_args = serverArgumentsOf(settings);
-  spec.own_server_options = ownServerOptionsOf(settings);
+  setServerArguments(spec, settings);
   spec.pacing = settings.pacing;
   // The server gzips the .rcg as it writes it: no pass over 20 MB after the game (tidyGameFolder
   // still gzips a plain .rcg, e.g. from a server without zlib). Level 1: see kSeriesLogCompression.

@@ -56,9 +56,12 @@ std::string profileSettingsLine(const GameSettings& settings);
 // The era's settings line, or nothing for the server's defaults (so that runs made before the option
 // existed, all of them on the server's defaults, still match).
 std::string eraSettingsLineOf(const GameSettings& settings);
-// The era's parameters followed by server_args: what a game's server gets on top of the runner's own.
+// What a game's server gets on top of the runner's own: spec.extra_server_args = the era's parameters
+// followed by server_args, spec.own_server_options = the era's options of our own server (e.g.
+// --catch-rules 13, EraArguments::own_server_options). Reads the era file once.
+void setServerArguments(GameSpec& spec, const GameSettings& settings);
+// The two halves of setServerArguments on their own.
 std::vector<std::string> serverArgumentsOf(const GameSettings& settings);
-// The era's options of our own server (EraArguments::own_server_options), e.g. --catch-rules 13.
 std::vector<std::string> ownServerOptionsOf(const GameSettings& settings);
 
 // A spec for one game of a series with the subject team on `subjectSide(game)`.
